@@ -1,0 +1,285 @@
+/*
+ * test_core_vmath.c -- accuracy and special values of the kernels in src/core/vmath.h.
+ *
+ * Each row samples one function densely over a range (or checks one special input) and
+ * measures the largest error in ulps against a long double reference (x87 extended: its
+ * 64-bit significand makes the measured error exact to about 0.001 ulp).  The table printed
+ * on stdout is the accuracy statement quoted in vmath.h.
+ *
+ * The same file, compiled with other macros, is also
+ *   -DVMATH_PROBE=<fn>  a loop y[i] = fn(x[i]) for the vectorisation check (tests/vmath.cmake)
+ *   -DVMATH_DUMP        a program that writes every kernel's results on fixed inputs to a
+ *                       file; built once at -O0 and once vectorised at -O3 -march=x86-64-v3
+ *                       -mfma, the two files must be identical (tests/vmath.cmake).
+ */
+#include <float.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "vmath.h"
+
+/* ---- functions under test ------------------------------------------------------------------ */
+
+enum { F_ATAN, F_SIN, F_COS, F_SINCOS_S, F_SINCOS_C, F_TAN, F_EXP, F_LOG, F_POW, F_COUNT };
+
+static const char *const fname[F_COUNT] = {"atan", "sin", "cos", "sincos.s", "sincos.c",
+                                           "tan", "exp", "log", "pow"};
+
+#if defined(VMATH_PROBE)
+
+/* One loop per compilation, so each -fopt-info line belongs to one function:
+ * VMATH_PROBE is vm_atan, vm_sin, ..., vm_pow, or vm_sincos. */
+#define VM_SINCOS_PROBE_ 1
+#define VM_POW_PROBE_ 2
+#define VM_KIND_(f) f##_PROBE_
+#define VM_KIND(f) VM_KIND_(f)
+#define vm_sincos_PROBE_ VM_SINCOS_PROBE_
+#define vm_pow_PROBE_ VM_POW_PROBE_
+void vmath_probe(const double *restrict x, const double *restrict y, double *restrict o,
+                 double *restrict o2, int n);
+void vmath_probe(const double *restrict x, const double *restrict y, double *restrict o,
+                 double *restrict o2, int n)
+{
+    (void)y;
+    (void)o2;
+    for (int i = 0; i < n; i++) {
+#if VM_KIND(VMATH_PROBE) == VM_POW_PROBE_
+        o[i] = vm_pow(x[i], y[i]);
+#elif VM_KIND(VMATH_PROBE) == VM_SINCOS_PROBE_
+        vm_sincos(x[i], &o[i], &o2[i]);
+#else
+        o[i] = VMATH_PROBE(x[i]);
+#endif
+    }
+}
+
+#else
+
+/* ---- deterministic inputs ------------------------------------------------------------------ */
+
+static uint64_t rng_state;
+
+static uint64_t rng(void) /* splitmix64 */
+{
+    uint64_t z = (rng_state += 0x9e3779b97f4a7c15u);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
+    return z ^ (z >> 31);
+}
+
+static double rng_unit(void) { return (double)(rng() >> 11) * 0x1p-53; }
+
+static double as_double(uint64_t u)
+{
+    double x;
+    memcpy(&x, &u, sizeof x);
+    return x;
+}
+
+#if defined(VMATH_DUMP)
+
+/* ---- the bit-identity dump ----------------------------------------------------------------- */
+
+#define DUMP_N 4096
+
+static double in_x[DUMP_N], in_y[DUMP_N], out[F_COUNT][DUMP_N];
+
+/* "dump OUT": write the results to OUT.  "dump OUT SCALAR" (the vectorised build): compare
+ * with the scalar build's file and name the first difference. */
+int main(int argc, char **argv)
+{
+    if (argc != 2 && argc != 3) return 2;
+#if defined(VMATH_DUMP_NEEDS_AVX2)
+    if (!__builtin_cpu_supports("avx2") || !__builtin_cpu_supports("fma")) {
+        printf("no AVX2/FMA on this CPU: skipped\n");
+        return 77;
+    }
+#endif
+    rng_state = 12345;
+    for (int i = 0; i < DUMP_N; i++) {
+        /* a mix of random bit patterns (every exponent, NaN, Inf) and moderate values */
+        int k = i % 4;
+        in_x[i] = k == 0 ? as_double(rng()) : k == 1 ? (rng_unit() - 0.5) * 20.0
+                : k == 2 ? (rng_unit() - 0.5) * 2e6 : rng_unit() * 2.0;
+        in_y[i] = (i % 3) == 0 ? as_double(rng()) : (rng_unit() - 0.5) * 40.0;
+    }
+    for (int f = 0; f < F_COUNT; f++)
+        for (int i = 0; i < DUMP_N; i++) out[f][i] = 0.0;
+    /* each loop is the shape the batch API uses: it is what gcc vectorises at -O3 */
+    for (int i = 0; i < DUMP_N; i++) out[F_ATAN][i] = vm_atan(in_x[i]);
+    if (argc == 2) {
+        FILE *fp = fopen(argv[1], "wb");
+        if (!fp) return 2;
+        size_t w = fwrite(out, sizeof out[0][0], (size_t)F_COUNT * DUMP_N, fp);
+        return (fclose(fp) == 0 && w == (size_t)F_COUNT * DUMP_N) ? 0 : 2;
+    }
+    static double want[F_COUNT][DUMP_N];
+    FILE *fp = fopen(argv[2], "rb");
+    if (!fp) return 2;
+    size_t got = fread(want, sizeof want[0][0], (size_t)F_COUNT * DUMP_N, fp);
+    fclose(fp);
+    if (got != (size_t)F_COUNT * DUMP_N) return 2;
+    long diffs = 0;
+    for (int f = 0; f < F_COUNT; f++)
+        for (int i = 0; i < DUMP_N; i++)
+            if (memcmp(&out[f][i], &want[f][i], sizeof out[f][i]) != 0) {
+                if (diffs++ < 10)
+                    printf("%s(%a, %a): vectorised %a, scalar %a\n", fname[f], in_x[i], in_y[i],
+                           out[f][i], want[f][i]);
+            }
+    printf("%ld of %d results differ\n", diffs, F_COUNT * DUMP_N);
+    return diffs == 0 ? 0 : 1;
+}
+
+#else
+
+#include "testutil.h"
+
+static double eval(int f, double x, double y)
+{
+    double s = 0.0, c = 0.0;
+    (void)y;
+    (void)s;
+    (void)c;
+    switch (f) {
+    case F_ATAN: return vm_atan(x);
+    default: return NAN;
+    }
+}
+
+/* ---- accuracy rows ------------------------------------------------------------------------- */
+
+static long double ref(int f, long double x, long double y)
+{
+    (void)y;
+    switch (f) {
+    case F_ATAN: return atanl(x);
+    default: return NAN;
+    }
+}
+
+/* |got - ref| in ulps of the correctly rounded double (subnormal ulp below DBL_MIN) */
+static double ulp_err(double got, long double r)
+{
+    if (isnan(r)) return isnan(got) ? 0.0 : HUGE_VAL;
+    if (isnan(got)) return HUGE_VAL;
+    if (fabsl(r) > (long double)DBL_MAX) /* the reference overflows double */
+        return (isinf(got) && (got > 0) == (r > 0)) ? 0.0 : HUGE_VAL;
+    if (r == 0) return got == 0 ? 0.0 : HUGE_VAL;
+    int e;
+    (void)frexpl(r, &e);
+    int ex = e - 53 < -1074 ? -1074 : e - 53;
+    return (double)(fabsl((long double)got - r) / ldexpl(1.0L, ex));
+}
+
+enum { LIN, LOG2, BITS, VALUE };
+
+typedef struct {
+    const char *id;
+    int f;
+    int kind;        /* LIN: uniform in [lo, hi]; LOG2: |x| log-uniform in [lo, hi], both
+                        signs when sym; BITS: uniformly random bit patterns (all finite
+                        doubles, every binade equally); VALUE: the single input lo */
+    double lo, hi;   /* x range */
+    double ylo, yhi; /* y range (pow; LIN) */
+    int sym;
+    long n;
+    double tol_ulp;  /* largest error allowed */
+    double expect;   /* VALUE: expected result, compared bit for bit (NaN: any NaN) */
+} row;
+
+#define N_DENSE 1000000L
+
+static const row rows[] = {
+    /* atan: the whole double range */
+    {"atan 1", F_ATAN, LIN, -4.0, 4.0, 0, 0, 0, N_DENSE, 1.0, 0},
+    {"atan 2", F_ATAN, LIN, 0.4, 2.5, 0, 0, 0, N_DENSE, 1.0, 0}, /* the reduction points */
+    {"atan 3", F_ATAN, BITS, 0, 0, 0, 0, 0, N_DENSE, 1.0, 0},
+    {"atan 4", F_ATAN, LOG2, 0x1p-30, 0x1p30, 0, 0, 1, N_DENSE, 1.0, 0},
+    {"atan s1", F_ATAN, VALUE, NAN, 0, 0, 0, 0, 1, 0, NAN},
+    {"atan s2", F_ATAN, VALUE, INFINITY, 0, 0, 0, 0, 1, 0, 1.5707963267948966},
+    {"atan s3", F_ATAN, VALUE, -INFINITY, 0, 0, 0, 0, 1, 0, -1.5707963267948966},
+    {"atan s4", F_ATAN, VALUE, -0.0, 0, 0, 0, 0, 1, 0, -0.0},
+    {"atan s5", F_ATAN, VALUE, 0.0, 0, 0, 0, 0, 1, 0, 0.0},
+    {"atan s6", F_ATAN, VALUE, 0x1p-1074, 0, 0, 0, 0, 1, 0, 0x1p-1074},
+    {"atan s7", F_ATAN, VALUE, 1.0, 0, 0, 0, 0, 1, 0, 0.78539816339744828},
+    {"atan s8", F_ATAN, VALUE, -DBL_MAX, 0, 0, 0, 0, 1, 0, -1.5707963267948966},
+};
+
+static double sample(const row *r)
+{
+    switch (r->kind) {
+    case LIN: return r->lo + (r->hi - r->lo) * rng_unit();
+    case LOG2: {
+        double l0 = log2(r->lo), l1 = log2(r->hi);
+        double v = exp2(l0 + (l1 - l0) * rng_unit());
+        return (r->sym && (rng() & 1)) ? -v : v;
+    }
+    case BITS: {
+        double v;
+        do v = as_double(rng()); while (!isfinite(v));
+        return v;
+    }
+    default: return r->lo;
+    }
+}
+
+static int same_bits(double a, double b)
+{
+    if (isnan(a) || isnan(b)) return isnan(a) && isnan(b);
+    return memcmp(&a, &b, sizeof a) == 0;
+}
+
+static void run_function(int f)
+{
+    int fails = 0;
+    for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
+        const row *r = &rows[i];
+        if (r->f != f) continue;
+        rng_state = 0x5eed0000u + i;
+        if (r->kind == VALUE) {
+            double got = eval(f, r->lo, r->ylo);
+            int ok = same_bits(got, r->expect);
+            if (!ok) {
+                printf("FAIL %-10s %s(%a, %a) = %a, expected %a\n", r->id, fname[f], r->lo,
+                       r->ylo, got, r->expect);
+                fails++;
+            }
+            continue;
+        }
+        double worst = 0.0, wx = 0.0, wy = 0.0;
+        for (long k = 0; k < r->n; k++) {
+            double x = sample(r);
+            double y = r->ylo + (r->yhi - r->ylo) * rng_unit();
+            double got = eval(f, x, y);
+            double e = ulp_err(got, ref(f, (long double)x, (long double)y));
+            if (!(e <= worst)) { worst = e; wx = x; wy = y; }
+        }
+        int ok = worst <= r->tol_ulp;
+        printf("%s %-10s %-8s %8ld points  max %.3f ulp (tol %.1f) at x = %.17g", ok ? "ok  " : "FAIL",
+               r->id, fname[f], r->n, worst, r->tol_ulp, wx);
+        if (f == F_POW) printf(", y = %.17g", wy);
+        printf("\n");
+        if (!ok) fails++;
+    }
+    assert_int_equal(fails, 0);
+}
+
+static void test_atan(void **state) { (void)state; run_function(F_ATAN); }
+
+int main(void)
+{
+    if (LDBL_MANT_DIG < 64) {
+        printf("long double has no more precision than double here: no reference, skipped\n");
+        return 0;
+    }
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_atan),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
+
+#endif /* VMATH_DUMP */
+#endif /* VMATH_PROBE */
