@@ -10,8 +10,11 @@
  *   cornering  a shortened steady-cornering run of each tyre model: the thesis's
  *              equilibria (3.1) (3.2) (3.5) (3.7) (3.13) close within 1 % of their largest
  *              term, the vehicle holds the camber reference, the corner entry starts with
- *              a steer torque to the left for a right-hand corner (counter-steer), and the
- *              improved model's wheels spin faster than the legacy one's (thesis 7.3)
+ *              a steer torque to the left for a right-hand corner (counter-steer), the
+ *              steady torque is to the left as in the thesis's own (3.13), the front
+ *              wrench keeps its signs from the STI to the host (W -> C, Table 3.1,
+ *              Fig. 3.10), and the improved model's wheels spin faster than the legacy
+ *              one's (thesis 7.3)
  *   bad input  settings, files and a controller that loses the vehicle
  */
 #include <math.h>
@@ -170,6 +173,51 @@ static void short_config(moto_run_config *c, int model)
     c->progress = 0;
 }
 
+#define AV(r, name) ((r)->avg[moto_run_channel(name)])
+
+/*
+ * The front tyre's wrench through the whole chain, at the steady state: the C components
+ * of the wrench the host applies (rotated from carrier axes to the world, about the wheel
+ * centre) against the STI's own C outputs and against the W -> C transfer (thesis
+ * 3.8-3.10, C.28-C.33; R = Rl legacy, R0 improved) of its W outputs; and the signs of
+ * the thesis's Table 3.1 and Figure 3.10 in a right-hand corner (Fyw, Mxw, Mzw < 0;
+ * Fyc > 0; Mzc < 0).  A sign error in the STI outputs, in the carrier rotation or in the
+ * camber fed to the tyre fails one of these rows.
+ */
+static void check_front_signs(const char *row, const moto_run_result *r, int model)
+{
+    char id[80];
+    double g = AV(r, "f_gamma") / (180.0 / 3.14159265358979323846);
+    double fyw = AV(r, "f_Fyw"), fzw = AV(r, "f_Fzw"), mxw = AV(r, "f_Mxw");
+    double myw = AV(r, "f_Myw"), mzw = AV(r, "f_Mzw");
+    double rr = model == MFMC_MODEL_LEGACY ? AV(r, "f_Rl") : 0.319; /* R0 of the file */
+    double fyc = fyw * cos(g) + fzw * sin(g);                       /* (3.8) */
+    double mzc = -myw * sin(g) + mzw * cos(g);                      /* (3.10) */
+    double mxc = mxw + fyc * rr;                                    /* C.31 */
+    static const char *const what[3] = {"Fyc [N]", "Mxc [N m]", "Mzc [N m]"};
+    static const char *const host[3] = {"f_Fyc_h", "f_Mxc_h", "f_Mzc_h"};
+    static const char *const sti[3] = {"f_Fyc", "f_Mxc", "f_Mzc"};
+    double xfer[3] = {fyc, mxc, mzc};
+    for (int k = 0; k < 3; k++) {
+        snprintf(id, sizeof id, "%s.10.%d host = STI", row, k + 1);
+        MFMC_CHECK_CLOSE_S(id, what[k], AV(r, host[k]), AV(r, sti[k]), 1e-9, 1.0);
+        snprintf(id, sizeof id, "%s.11.%d host = W -> C", row, k + 1);
+        /* averages of products against products of averages: 0.1 N, 0.05 N m */
+        MFMC_CHECK_CLOSE_S(id, what[k], AV(r, host[k]), xfer[k], k ? 0.05 : 0.1, 1.0);
+    }
+    const struct {
+        const char *name;
+        double v;
+    } neg[5] = {{"Fyw < 0", fyw}, {"Mxw < 0", mxw}, {"Mzw < 0", mzw},
+                {"Fyc > 0", -AV(r, "f_Fyc_h")}, {"Mzc < 0", AV(r, "f_Mzc_h")}};
+    for (int k = 0; k < 5; k++)
+        if (!(neg[k].v < 0)) {
+            fprintf(stderr, "%s.12: front %s fails (Table 3.1, Fig. 3.10 signs)\n", row,
+                    neg[k].name);
+            fail();
+        }
+}
+
 static void test_cornering(void **state)
 {
     (void)state;
@@ -220,6 +268,19 @@ static void test_cornering(void **state)
          * torque is to the left (negative), thesis 3.4 */
         assert_true(r->t_first_torque >= 1.0 && r->t_first_torque < 2.0);
         assert_true(r->first_torque < 0);
+        /* The steady torque is to the left too, as the thesis's own (3.13) gives it from its
+         * Table 7.3 tyre outputs (-2.7 / -0.3 N m with the front-wheel gyroscopic term,
+         * printed -5.24 / -3.21 N m, positive = right, spec A7; tools/moto/README.md).  A
+         * sign slip in the steer torque, in the tyre moments or in the host's rotation of
+         * them would flip it. */
+        snprintf(id, sizeof id, "%s.9", rows[i].id);
+        double ms = r->avg[moto_run_channel("steer_torque")];
+        if (!(ms < 0)) {
+            fprintf(stderr, "%s: steady steer torque %+.2f N m, expected < 0 (to the left)\n",
+                    id, ms);
+            fail();
+        }
+        check_front_signs(rows[i].id, r, rows[i].model);
     }
     /* thesis 7.3: the improved model's wheels spin faster (its rolling radius is smaller
      * at large camber) */

@@ -256,7 +256,10 @@ fail:
     X(eq35_max, "N") X(eq37_res, "N m") X(eq37_max, "N m") X(eq313_res, "N m")             \
     X(eq313_max, "N m") X(eq313_gyro, "N m") X(th31_res, "N") X(th31_max, "N")          \
     X(th32_res, "N") X(th32_max, "N") X(th35_res, "N") X(th35_max, "N") X(th37_res, "N m") \
-    X(th37_max, "N m") X(th313_res, "N m") X(th313_max, "N m")
+    X(th37_max, "N m") X(th313_res, "N m") X(th313_max, "N m") X(eq313_tyre, "N m")        \
+    X(eq313_grav, "N m") X(eq313_cent, "N m") X(th313_fyct, "N m") X(th313_m1, "N m")      \
+    X(th313_m1u, "N m") X(th313_mzc, "N m") X(th313_mxc, "N m") X(f_Fyc_h, "N")            \
+    X(f_Mxc_h, "N m") X(f_Mzc_h, "N m")
 
 enum {
 #define X(name, unit) S_##name,
@@ -358,6 +361,13 @@ static void thesis_forms(run *r, double *s, const double c[3], double w, double 
     balance(t5, 3, &s[S_th35_res], &s[S_th35_max]);
     balance(t7, 4, &s[S_th37_res], &s[S_th37_max]);
     balance(t13, 6, &s[S_th313_res], &s[S_th313_max]);
+    /* the same terms as contributions to the steer torque, Ms = Fyc t + F_m1 g1x +
+     * F_m1u g1ux + Mzc cos(eps) - Mxc sin(eps) by (3.13) */
+    s[S_th313_fyct] = -t13[1];
+    s[S_th313_m1] = -t13[2];
+    s[S_th313_m1u] = -t13[3];
+    s[S_th313_mzc] = -t13[4];
+    s[S_th313_mxc] = -t13[5];
 }
 
 /*
@@ -515,6 +525,9 @@ static void balances(run *r, double *s)
     balance(m37, 5, &s[S_eq37_res], &s[S_eq37_max]);
     balance(m313, 5, &s[S_eq313_res], &s[S_eq313_max]);
     s[S_eq313_gyro] = gyro313;
+    s[S_eq313_tyre] = m313[1];
+    s[S_eq313_grav] = m313[2];
+    s[S_eq313_cent] = m313[3];
     thesis_forms(r, s, c, w, mt, -gvec[2]);
     s[S_radius] = rn > 0 ? hypot(pm[0] - c[0], pm[1] - c[1]) : 0;
     s[S_yaw_rate] = w;
@@ -571,6 +584,19 @@ static void take_sample(run *r, double *s)
     s[S_lift] = r->lift;
     tyre_sample(&r->h, 1, s, S_f_kappa);
     tyre_sample(&r->h, 0, s, S_r_kappa);
+    /* the front wrench the host applies (world, about the wheel centre) projected back on
+     * the carrier's C axes: a sign slip between the STI outputs and the host shows here
+     * as a difference from the W -> C transfer (C.28-C.33) of the W outputs */
+    {
+        const moto_wheel_kin *k = &r->h.wheel[1].kin;
+        const moto_tyre_out *o = &r->h.wheel[1].out;
+        double cx[3] = {k->rot[0], k->rot[3], k->rot[6]};
+        double cy[3] = {k->rot[1], k->rot[4], k->rot[7]};
+        double cz[3] = {k->rot[2], k->rot[5], k->rot[8]};
+        s[S_f_Fyc_h] = dot(o->force, cy);
+        s[S_f_Mxc_h] = dot(o->torque, cx);
+        s[S_f_Mzc_h] = dot(o->torque, cz);
+    }
     balances(r, s);
 }
 
@@ -779,6 +805,67 @@ int moto_run_channel(const char *name)
 
 #define A(res, name) ((res)->avg[S_##name])
 
+/*
+ * The thesis's (3.13) evaluated on its own printed tyre outputs, as contributions to the
+ * steer torque: Ms = Fyc t + F_m1 g1x + F_m1u g1ux + Mzc cos(eps) - Mxc sin(eps) (3.8-3.13,
+ * t = a1x, spec 10.1 note a), plus the front-wheel gyroscopic term the thesis leaves out
+ * (spec 10.1 note c: -5.7 N m at the existing model's wheel speed, scaled here with the
+ * wheel speed).  a_y = 8.82 m/s^2 is the lateral acceleration of its eq. (3.5) (spec 9,
+ * derived quantities); the front masses are taken at the same a_y.
+ */
+typedef struct thesis313 {
+    double fyct, m1, m1u, mzc, mxc, gyro, printed;
+} thesis313;
+
+static thesis313 thesis_steer_terms(int improved)
+{
+    /* Table 7.3 front tyre (forces in W, moments in C) and Table 7.4 */
+    const double gf = (improved ? 50.36 : 48.46) / DEG, gm = (improved ? 50.16 : 48.26) / DEG;
+    const double fyw = improved ? -1123.3 : -1125.4, fzw = improved ? 1317.2 : 1310.3;
+    const double mxc = improved ? -0.42 : 7.97, mzc = improved ? -27.48 : -20.74;
+    const double spin = improved ? 5860.0 : 5357.1, ay = 8.82, g = 9.81, eps = 0.520;
+    const double fm = ay * cos(gm) - g * sin(gm); /* (3.11), (3.12) per unit mass */
+    thesis313 t;
+    t.fyct = (fyw * cos(gf) + fzw * sin(gf)) * 0.066; /* (3.8) times t = a1x */
+    t.m1 = 13.1 * fm * 0.015;
+    t.m1u = 17.5 * fm * 0.066;
+    t.mzc = mzc * cos(eps);
+    t.mxc = -mxc * sin(eps);
+    t.gyro = 5.7 * spin / 5357.1;
+    t.printed = improved ? -3.21 : -5.24;
+    return t;
+}
+
+static void print_steer_terms(FILE *f, const moto_run_config *c, const moto_run_result *r)
+{
+    thesis313 t = thesis_steer_terms(c->model != MFMC_MODEL_LEGACY);
+    double ms = A(r, steer_torque);
+    double sum_m = A(r, th313_fyct) + A(r, th313_m1) + A(r, th313_m1u) + A(r, th313_mzc) +
+                   A(r, th313_mxc) - A(r, eq313_gyro);
+    double sum_t = t.fyct + t.m1 + t.m1u + t.mzc + t.mxc + t.gyro;
+    fprintf(f, "\nSteady steer torque from (3.13), contributions to Ms [N m] (positive steers "
+               "right); thesis column: its Table 7.3 front tyre (%s model) in the same "
+               "formula\n", c->model == MFMC_MODEL_LEGACY ? "existing" : "improved");
+    fprintf(f, "  %-44s %9s %9s\n", "term", "mfmc", "thesis");
+    fprintf(f, "  %-44s %9.2f %9.2f\n", "Fyc t (3.8, t = a1x)", A(r, th313_fyct), t.fyct);
+    fprintf(f, "  %-44s %9.2f %9.2f\n", "F_m1 g1x (3.11)", A(r, th313_m1), t.m1);
+    fprintf(f, "  %-44s %9.2f %9.2f\n", "F_m1u g1ux (3.12)", A(r, th313_m1u), t.m1u);
+    fprintf(f, "  %-44s %9.2f %9.2f\n", "Mzc cos(eps) (3.10)", A(r, th313_mzc), t.mzc);
+    fprintf(f, "  %-44s %9.2f %9.2f\n", "-Mxc sin(eps)", A(r, th313_mxc), t.mxc);
+    fprintf(f, "  %-44s %9.2f %9.2f\n", "front-wheel gyroscopic (omitted by the thesis)",
+            -A(r, eq313_gyro), t.gyro);
+    fprintf(f, "  %-44s %9.2f %9.2f\n", "sum", sum_m, sum_t);
+    fprintf(f, "  %-44s %9.2f %9.2f\n", "steer torque (simulated / printed Table 7.4)", ms,
+            t.printed);
+    fprintf(f, "  exact balance: tyre wrench %.2f, gravity %.2f, centrifugal %.2f, "
+               "gyroscopic %.2f N m; the rest of the thesis form, %.2f N m, is its small-"
+               "angle geometry\n", -A(r, eq313_tyre), -A(r, eq313_grav), -A(r, eq313_cent),
+            -A(r, eq313_gyro), ms - sum_m);
+    fprintf(f, "  front C wrench applied by the host: Fyc %.1f N, Mxc %.2f N m, Mzc %.2f N m "
+               "(STI: %.1f, %.2f, %.2f)\n", A(r, f_Fyc_h), A(r, f_Mxc_h), A(r, f_Mzc_h),
+            A(r, f_Fyc), A(r, f_Mxc), A(r, f_Mzc));
+}
+
 void moto_print_tables(FILE *f, const moto_run_config *c, const moto_run_result *r)
 {
     fprintf(f, "\nSteady state, %s model, averaged over t = %.1f ... %.1f s (%d samples)\n",
@@ -858,6 +945,7 @@ void moto_print_tables(FILE *f, const moto_run_config *c, const moto_run_result 
     for (int i = 0; i < 5; i++)
         fprintf(f, "  %-34s %12.3f %12.2f %8.3f%%   (%g)\n", th[i].name, th[i].res, th[i].big,
                 th[i].big > 0 ? 100 * fabs(th[i].res) / th[i].big : 0.0, th[i].thesis);
+    print_steer_terms(f, c, r);
     if (r->t_first_torque >= 0) {
         int right = c->gamma_ref > 0;
         int first_right = r->first_torque > 0, steady_right = A(r, steer_torque) > 0;
