@@ -109,6 +109,10 @@ int main(int argc, char **argv)
         for (int i = 0; i < DUMP_N; i++) out[f][i] = 0.0;
     /* each loop is the shape the batch API uses: it is what gcc vectorises at -O3 */
     for (int i = 0; i < DUMP_N; i++) out[F_ATAN][i] = vm_atan(in_x[i]);
+    for (int i = 0; i < DUMP_N; i++) out[F_SIN][i] = vm_sin(in_x[i]);
+    for (int i = 0; i < DUMP_N; i++) out[F_COS][i] = vm_cos(in_x[i]);
+    for (int i = 0; i < DUMP_N; i++) vm_sincos(in_x[i], &out[F_SINCOS_S][i], &out[F_SINCOS_C][i]);
+    for (int i = 0; i < DUMP_N; i++) out[F_TAN][i] = vm_tan(in_x[i]);
     if (argc == 2) {
         FILE *fp = fopen(argv[1], "wb");
         if (!fp) return 2;
@@ -145,6 +149,11 @@ static double eval(int f, double x, double y)
     (void)c;
     switch (f) {
     case F_ATAN: return vm_atan(x);
+    case F_SIN: return vm_sin(x);
+    case F_COS: return vm_cos(x);
+    case F_SINCOS_S: vm_sincos(x, &s, &c); return s;
+    case F_SINCOS_C: vm_sincos(x, &s, &c); return c;
+    case F_TAN: return vm_tan(x);
     default: return NAN;
     }
 }
@@ -156,6 +165,9 @@ static long double ref(int f, long double x, long double y)
     (void)y;
     switch (f) {
     case F_ATAN: return atanl(x);
+    case F_SIN: case F_SINCOS_S: return sinl(x);
+    case F_COS: case F_SINCOS_C: return cosl(x);
+    case F_TAN: return tanl(x);
     default: return NAN;
     }
 }
@@ -174,23 +186,36 @@ static double ulp_err(double got, long double r)
     return (double)(fabsl((long double)got - r) / ldexpl(1.0L, ex));
 }
 
-enum { LIN, LOG2, BITS, VALUE };
+enum { LIN, LOG2, BITS, VALUE, NEAR_PIO2 };
 
 typedef struct {
     const char *id;
     int f;
     int kind;        /* LIN: uniform in [lo, hi]; LOG2: |x| log-uniform in [lo, hi], both
                         signs when sym; BITS: uniformly random bit patterns (all finite
-                        doubles, every binade equally); VALUE: the single input lo */
+                        doubles, every binade equally); VALUE: the single input lo;
+                        NEAR_PIO2: the doubles nearest k pi/2 for random k, k pi/2 <= 2^20,
+                        and their neighbours -- the hardest inputs of the reduction */
     double lo, hi;   /* x range */
     double ylo, yhi; /* y range (pow; LIN) */
     int sym;
     long n;
-    double tol_ulp;  /* largest error allowed */
+    double tol_ulp;  /* largest error allowed; BOUNDED: only finite, and |f| <= 1 unless tan */
     double expect;   /* VALUE: expected result, compared bit for bit (NaN: any NaN) */
 } row;
 
 #define N_DENSE 1000000L
+#define BOUNDED (-1.0)
+#define TRIG_ROWS(name, F)                                                                    \
+    {name " 1", F, LIN, -3.2, 3.2, 0, 0, 0, N_DENSE, 1.0, 0},                                 \
+    {name " 2", F, LIN, -100.0, 100.0, 0, 0, 0, N_DENSE, 1.0, 0},                             \
+    {name " 3", F, LOG2, 0x1p-30, 0x1p20, 0, 0, 1, N_DENSE, 1.0, 0},                          \
+    {name " 4", F, LIN, 0x1p19, 0x1p20, 0, 0, 0, N_DENSE, 1.0, 0},                            \
+    {name " 5", F, NEAR_PIO2, 0, 0, 0, 0, 0, N_DENSE, 1.0, 0},                               \
+    {name " 6", F, LOG2, 0x1p20, 0x1p1023, 0, 0, 1, N_DENSE, BOUNDED, 0},                     \
+    {name " s1", F, VALUE, NAN, 0, 0, 0, 0, 1, 0, NAN},                                       \
+    {name " s2", F, VALUE, INFINITY, 0, 0, 0, 0, 1, 0, NAN},                                  \
+    {name " s3", F, VALUE, -INFINITY, 0, 0, 0, 0, 1, 0, NAN}
 
 static const row rows[] = {
     /* atan: the whole double range */
@@ -206,7 +231,27 @@ static const row rows[] = {
     {"atan s6", F_ATAN, VALUE, 0x1p-1074, 0, 0, 0, 0, 1, 0, 0x1p-1074},
     {"atan s7", F_ATAN, VALUE, 1.0, 0, 0, 0, 0, 1, 0, 0.78539816339744828},
     {"atan s8", F_ATAN, VALUE, -DBL_MAX, 0, 0, 0, 0, 1, 0, -1.5707963267948966},
+    /* sin, cos, sincos, tan: accurate for |x| <= 2^20, bounded beyond */
+    TRIG_ROWS("sin", F_SIN),
+    {"sin s4", F_SIN, VALUE, -0.0, 0, 0, 0, 0, 1, 0, -0.0},
+    {"sin s5", F_SIN, VALUE, 0.0, 0, 0, 0, 0, 1, 0, 0.0},
+    {"sin s6", F_SIN, VALUE, -0x1p-1074, 0, 0, 0, 0, 1, 0, -0x1p-1074},
+    {"sin s7", F_SIN, VALUE, DBL_MAX, 0, 0, 0, 0, 1, BOUNDED, 0},
+    TRIG_ROWS("cos", F_COS),
+    {"cos s4", F_COS, VALUE, -0.0, 0, 0, 0, 0, 1, 0, 1.0},
+    {"cos s5", F_COS, VALUE, 0x1p-1074, 0, 0, 0, 0, 1, 0, 1.0},
+    {"cos s6", F_COS, VALUE, -DBL_MAX, 0, 0, 0, 0, 1, BOUNDED, 0},
+    TRIG_ROWS("sincos.s", F_SINCOS_S),
+    {"sincos.s s4", F_SINCOS_S, VALUE, -0.0, 0, 0, 0, 0, 1, 0, -0.0},
+    TRIG_ROWS("sincos.c", F_SINCOS_C),
+    {"sincos.c s4", F_SINCOS_C, VALUE, -0.0, 0, 0, 0, 0, 1, 0, 1.0},
+    TRIG_ROWS("tan", F_TAN),
+    {"tan s4", F_TAN, VALUE, -0.0, 0, 0, 0, 0, 1, 0, -0.0},
+    {"tan s5", F_TAN, VALUE, 0x1p-1060, 0, 0, 0, 0, 1, 0, 0x1p-1060},
+    {"tan s6", F_TAN, VALUE, DBL_MAX, 0, 0, 0, 0, 1, BOUNDED, 0},
 };
+
+static long sample_index;
 
 static double sample(const row *r)
 {
@@ -222,6 +267,14 @@ static double sample(const row *r)
         do v = as_double(rng()); while (!isfinite(v));
         return v;
     }
+    case NEAR_PIO2: {
+        /* k pi/2 in long double is within 2^-64 relative of the truth: rounding it to
+         * double gives the double nearest (or next to nearest) k pi/2 */
+        static const long double pio2 = 1.570796326794896619231321691639751442L;
+        long k = (long)(rng() % 667544u) + 1; /* k pi/2 <= 2^20 */
+        double v = (double)((long double)k * pio2);
+        return (sample_index & 1) ? nextafter(v, 0.0) : v;
+    }
     default: return r->lo;
     }
 }
@@ -230,6 +283,11 @@ static int same_bits(double a, double b)
 {
     if (isnan(a) || isnan(b)) return isnan(a) && isnan(b);
     return memcmp(&a, &b, sizeof a) == 0;
+}
+
+static int bounded(int f, double v)
+{
+    return isfinite(v) && (f == F_TAN || fabs(v) <= 1.0);
 }
 
 static void run_function(int f)
@@ -241,7 +299,7 @@ static void run_function(int f)
         rng_state = 0x5eed0000u + i;
         if (r->kind == VALUE) {
             double got = eval(f, r->lo, r->ylo);
-            int ok = same_bits(got, r->expect);
+            int ok = r->tol_ulp == BOUNDED ? bounded(f, got) : same_bits(got, r->expect);
             if (!ok) {
                 printf("FAIL %-10s %s(%a, %a) = %a, expected %a\n", r->id, fname[f], r->lo,
                        r->ylo, got, r->expect);
@@ -250,7 +308,21 @@ static void run_function(int f)
             continue;
         }
         double worst = 0.0, wx = 0.0, wy = 0.0;
+        if (r->tol_ulp == BOUNDED) {
+            long bad = 0;
+            double bx = 0.0;
+            for (long k = 0; k < r->n; k++) {
+                double x = sample(r);
+                if (!bounded(f, eval(f, x, 0.0)) && bad++ == 0) bx = x;
+            }
+            printf("%s %-10s %-8s %8ld points  %ld not finite%s%s\n", bad ? "FAIL" : "ok  ",
+                   r->id, fname[f], r->n, bad, f == F_TAN ? "" : " or > 1", bad ? " e.g. x =" : "");
+            if (bad) printf("    %.17g\n", bx);
+            fails += bad != 0;
+            continue;
+        }
         for (long k = 0; k < r->n; k++) {
+            sample_index = k;
             double x = sample(r);
             double y = r->ylo + (r->yhi - r->ylo) * rng_unit();
             double got = eval(f, x, y);
@@ -268,6 +340,15 @@ static void run_function(int f)
 }
 
 static void test_atan(void **state) { (void)state; run_function(F_ATAN); }
+static void test_sin(void **state) { (void)state; run_function(F_SIN); }
+static void test_cos(void **state) { (void)state; run_function(F_COS); }
+static void test_sincos(void **state)
+{
+    (void)state;
+    run_function(F_SINCOS_S);
+    run_function(F_SINCOS_C);
+}
+static void test_tan(void **state) { (void)state; run_function(F_TAN); }
 
 int main(void)
 {
@@ -277,6 +358,10 @@ int main(void)
     }
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_atan),
+        cmocka_unit_test(test_sin),
+        cmocka_unit_test(test_cos),
+        cmocka_unit_test(test_sincos),
+        cmocka_unit_test(test_tan),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

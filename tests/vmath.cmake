@@ -8,12 +8,13 @@
 #                         that the batch API equals the scalar path.  x86-64 with AVX2+FMA.
 set(_vm_src ${CMAKE_CURRENT_SOURCE_DIR}/test_core_vmath.c)
 set(_vm_inc ${PROJECT_SOURCE_DIR}/src/core)
-set(_vm_functions vm_atan)
+set(_vm_functions vm_atan vm_sin vm_cos vm_sincos vm_tan)
 
 if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
   set(_vm_script ${CMAKE_CURRENT_BINARY_DIR}/vmath_vectorized.cmake)
   file(WRITE ${_vm_script} [=[
 set(failed "")
+string(REPLACE "," ";" FUNCTIONS "${FUNCTIONS}")
 foreach(fn ${FUNCTIONS})
   execute_process(COMMAND ${CC} -std=c11 -O3 -fno-trapping-math -fopenmp-simd
                           -march=x86-64-v3 -fopt-info-vec-optimized -DVMATH_PROBE=${fn}
@@ -30,7 +31,7 @@ if(failed)
   message(FATAL_ERROR "not vectorized: ${failed}")
 endif()
 ]=])
-  string(REPLACE ";" "\\;" _vm_fn_arg "${_vm_functions}")
+  string(REPLACE ";" "," _vm_fn_arg "${_vm_functions}")
   add_test(NAME vmath_vectorized
            COMMAND ${CMAKE_COMMAND} -DCC=${CMAKE_C_COMPILER} "-DFUNCTIONS=${_vm_fn_arg}"
                    -DINC=${_vm_inc} -DSRC=${_vm_src} -DOUT=${CMAKE_CURRENT_BINARY_DIR}

@@ -18,8 +18,11 @@
  *
  * Accuracy, measured by tests/test_core_vmath.c against libquadmath (max error in ulps of
  * the correctly rounded result; see the table printed by that test):
- *   vm_atan    < 1 ulp on the whole double range
- *   (the others: see their comments)
+ *   vm_atan    0.71 ulp  whole double range
+ *   vm_sin     0.77 ulp  |x| <= 2^20 (also on the doubles nearest k pi/2); finite, |.| <= 1 beyond
+ *   vm_cos     0.79 ulp  |x| <= 2^20 (idem)
+ *   vm_sincos  the same bits as vm_sin and vm_cos
+ *   vm_tan     0.92 ulp  |x| <= 2^20; finite beyond
  *
  * Every coefficient and split constant was derived by tools/vmath_coeffs/vmath_coeffs.c,
  * which prints the #defines below.
@@ -55,6 +58,31 @@
 #define VM_ATAN9 0.036510344827019717
 #define VM_ATAN10 -0.016265590075146087
 
+/* Cody-Waite split of pi/2: 33 + 33 + 33 bits (k*C1..3 exact for |k| < 2^20) + 53 bits */
+#define VM_PIO2_1 1.5707963267341256 /* 0x1.921fb544p+0 */
+#define VM_PIO2_2 6.077100506303966e-11 /* 0x1.0b4611a6p-34 */
+#define VM_PIO2_3 2.0222662487111665e-21 /* 0x1.3198a2ep-69 */
+#define VM_PIO2_4 8.4784276603688985e-32 /* 0x1.b839a252049cp-104 */
+#define VM_2OPI 0.63661977236758138 /* 0x1.45f306dc9c883p-1 */
+
+/* SIN: degree 6 on [0, 0.616915]; relative error of the function 2.033e-21 (exact coefficients), 6.286e-18 (rounded to double) */
+#define VM_SIN0 -0.16666666666666666
+#define VM_SIN1 0.0083333333333333228
+#define VM_SIN2 -0.00019841269841254793
+#define VM_SIN3 2.7557319214060759e-06
+#define VM_SIN4 -2.5052104880768673e-08
+#define VM_SIN5 1.6058363024716254e-10
+#define VM_SIN6 -7.5785332334462373e-13
+
+/* COS: degree 6 on [0, 0.616915]; relative error of the function 1.006e-22 (exact coefficients), 1.274e-18 (rounded to double) */
+#define VM_COS0 0.041666666666666664
+#define VM_COS1 -0.0013888888888888885
+#define VM_COS2 2.4801587301579716e-05
+#define VM_COS3 -2.7557319218663149e-07
+#define VM_COS4 2.0876755050876643e-09
+#define VM_COS5 -1.1470364892586795e-11
+#define VM_COS6 4.7410836665500229e-14
+
 /* ---- helpers ------------------------------------------------------------------------------ */
 
 static inline uint64_t vm_bits_(double x)
@@ -74,6 +102,43 @@ static inline double vm_double_(uint64_t u)
 #define VM_SIGN_ 0x8000000000000000u
 
 static inline double vm_fabs_(double x) { return vm_double_(vm_bits_(x) & ~(uint64_t)VM_SIGN_); }
+
+#define VM_EXP_MASK_ 0x7ff0000000000000u
+
+/* x is neither Inf nor NaN */
+static inline int vm_finite_(double x) { return (vm_bits_(x) & VM_EXP_MASK_) != VM_EXP_MASK_; }
+
+/* 1.5*2^52: adding and subtracting it rounds |y| < 2^51 to the nearest integer, and the
+ * integer's low bits are then the low bits of the sum's significand */
+#define VM_ROUND_ 6755399441055744.0
+
+/* two-sum: s + e == a + b exactly, whatever the magnitudes (Knuth) */
+static inline double vm_two_sum_(double a, double b, double *e)
+{
+    double s = a + b;
+    double bb = s - a;
+    *e = (a - (s - bb)) + (b - bb);
+    return s;
+}
+
+/* Veltkamp split: hi has 26 significant bits, hi + lo == a (|a| < 2^996) */
+static inline double vm_split_(double a, double *lo)
+{
+    double g = a*134217729.0; /* 2^27 + 1 */
+    double hi = g - (g - a);
+    *lo = a - hi;
+    return hi;
+}
+
+/* Dekker's product: p + e == a*b exactly, without FMA */
+static inline double vm_two_prod_(double a, double b, double *e)
+{
+    double al, bl;
+    double ah = vm_split_(a, &al), bh = vm_split_(b, &bl);
+    double p = a*b;
+    *e = ((ah*bh - p) + ah*bl + al*bh) + al*bl;
+    return p;
+}
 
 /* ---- atan --------------------------------------------------------------------------------- */
 
@@ -116,6 +181,157 @@ static inline double vm_atan(double x)
     double e = (bh - bv) + (t - (s - bv));
     double r = s + ((e + bl) + tail);
     return vm_double_(vm_bits_(r) | (vm_bits_(x) & VM_SIGN_));
+}
+
+/* ---- sin, cos, sincos, tan ---------------------------------------------------------------- */
+
+/*
+ * x = k pi/2 + (rh + rl), |rh| <= pi/4 (+ a hair), q = k mod 4.  Cody-Waite: pi/2 =
+ * C1 + C2 + C3 + C4 with 33-bit C1..C3, so k*C1..3 are exact for |k| < 2^20, x - k C1 is
+ * exact (Sterbenz) and the two following subtractions keep their rounding errors
+ * (two-sum): r carries ~150 bits of pi/2, enough that even the doubles closest to a multiple
+ * of pi/2 below 2^20 (r ~ 2^-52) keep full relative precision.  (A 3-part split, 119
+ * bits, leaves those ~2^20 2^-119 = 2^-99 off: tens of ulps.)  Above |x| = 2^20 the
+ * reduction slowly loses accuracy; where it has failed altogether (|r| > 0.8, |x| >~ 2^51),
+ * r = 0 and q = 0 are used: bounded, finite, meaningless -- sin/cos of such x is noise anyway.
+ */
+static inline double vm_reduce_pio2_(double x, double *rl, uint64_t *q)
+{
+    double kb = x*VM_2OPI + VM_ROUND_;
+    double k = kb - VM_ROUND_;
+    double t1 = x - k*VM_PIO2_1;
+    double e2, e3;
+    double s = vm_two_sum_(t1, -(k*VM_PIO2_2), &e2);
+    double u = vm_two_sum_(s, -(k*VM_PIO2_3), &e3);
+    double lo = (e2 + e3) - k*VM_PIO2_4;
+    double r = u + lo;
+    double l = lo - (r - u);
+    int ok = vm_fabs_(r) <= 0.8;
+    *rl = ok ? l : 0.0;
+    *q = ok ? (vm_bits_(kb) & 3u) : 0u;
+    return ok ? r : 0.0;
+}
+
+/* sin(rh + rl) = sh + sl (unrounded sum), |rh| <= pi/4: rh + rh^3 S(rh^2) + rl cos(rh) */
+static inline double vm_sin_k_(double rh, double rl, double *sl)
+{
+    double u = rh*rh;
+    double p = VM_SIN6;
+    p = p*u + VM_SIN5;
+    p = p*u + VM_SIN4;
+    p = p*u + VM_SIN3;
+    p = p*u + VM_SIN2;
+    p = p*u + VM_SIN1;
+    p = p*u + VM_SIN0;
+    *sl = rh*u*p + rl*(1.0 - 0.5*u);
+    return rh;
+}
+
+/* cos(rh + rl) = ch + cl: 1 - rh^2/2 + rh^4 C(rh^2) - rl rh.  rh^2 is formed exactly (Dekker)
+ * and 1 - rh^2/2 error-free, since that head is the term whose rounding would cost
+ * 0.3 ulp near pi/4. */
+static inline double vm_cos_k_(double rh, double rl, double *cl)
+{
+    double ul;
+    double u = vm_two_prod_(rh, rh, &ul);
+    double h = 0.5*u;
+    double w = 1.0 - h;
+    double ew = (1.0 - w) - h; /* exact: |h| <= 1 */
+    double p = VM_COS6;
+    p = p*u + VM_COS5;
+    p = p*u + VM_COS4;
+    p = p*u + VM_COS3;
+    p = p*u + VM_COS2;
+    p = p*u + VM_COS1;
+    p = p*u + VM_COS0;
+    *cl = ((ew - 0.5*ul) - rl*rh) + u*u*p;
+    return w;
+}
+
+/* flips the sign of v when bit 1 of q is set */
+static inline double vm_qsign_(double v, uint64_t q)
+{
+    return vm_double_(vm_bits_(v) ^ ((q & 2u) << 62));
+}
+
+/*
+ * Accuracy: < 1 ulp for |x| <= 2^20 (measured, see the test); beyond, finite with
+ * |result| <= 1.  NaN and +-Inf give NaN.  For |x| < 2^-26 sin x = x, correctly rounded,
+ * which keeps sin(-0) = -0.
+ */
+static inline void vm_sincos(double x, double *s, double *c)
+{
+    double rl;
+    uint64_t q;
+    double rh = vm_reduce_pio2_(x, &rl, &q);
+    double sl, cl;
+    double sh = vm_sin_k_(rh, rl, &sl);
+    double ch = vm_cos_k_(rh, rl, &cl);
+    double sv = sh + sl, cv = ch + cl;
+    int odd = (q & 1u) != 0;
+    double sr = vm_qsign_(odd ? cv : sv, q);
+    double cr = vm_qsign_(odd ? sv : cv, q + 1u);
+    int fin = vm_finite_(x);
+    int tiny = vm_fabs_(x) < 0x1p-26;
+    *s = fin ? (tiny ? x : sr) : x - x;
+    *c = fin ? cr : x - x;
+}
+
+static inline double vm_sin(double x)
+{
+    double rl;
+    uint64_t q;
+    double rh = vm_reduce_pio2_(x, &rl, &q);
+    double sl, cl;
+    double sh = vm_sin_k_(rh, rl, &sl);
+    double ch = vm_cos_k_(rh, rl, &cl);
+    double r = vm_qsign_((q & 1u) ? ch + cl : sh + sl, q);
+    return vm_finite_(x) ? (vm_fabs_(x) < 0x1p-26 ? x : r) : x - x;
+}
+
+static inline double vm_cos(double x)
+{
+    double rl;
+    uint64_t q;
+    double rh = vm_reduce_pio2_(x, &rl, &q);
+    double sl, cl;
+    double sh = vm_sin_k_(rh, rl, &sl);
+    double ch = vm_cos_k_(rh, rl, &cl);
+    double r = vm_qsign_((q & 1u) ? sh + sl : ch + cl, q + 1u);
+    return vm_finite_(x) ? r : x - x;
+}
+
+/*
+ * tan x = sin r / cos r (q even) or -cos r / sin r (q odd), the quotient of the two
+ * unrounded double-double kernels, with one Newton correction of the division
+ * (the residual n - t d formed exactly by Dekker's product), so the result is rounded
+ * about once: < 1 ulp for |x| <= 2^20; finite for every finite x (the reduction's
+ * fallback r = 0, q = 0 gives 0).  tan(-0) = -0.
+ */
+static inline double vm_tan(double x)
+{
+    double rl;
+    uint64_t q;
+    double rh = vm_reduce_pio2_(x, &rl, &q);
+    double sl, cl;
+    double sh = vm_sin_k_(rh, rl, &sl);
+    double ch = vm_cos_k_(rh, rl, &cl);
+    int odd = (q & 1u) != 0;
+    /* renormalise the kernels' (head, tail) pairs, so that the tails are below an ulp and
+     * the first-order correction below is exact to second order (fast two-sum: |h| > |l|) */
+    double sv = sh + sl, cv = ch + cl;
+    double sve = sl - (sv - sh), cve = cl - (cv - ch);
+    double nh = odd ? cv : sv, nl = odd ? cve : sve;
+    double dh = odd ? sv : cv, dl = odd ? sve : cve;
+    /* dh = sin r can only be 0 with x = 0 (then q is even) or in the r = 0 fallback
+     * (q = 0 too), so the division is by a nonzero number in every selected lane */
+    double t = nh/dh;
+    double pl;
+    double ph = vm_two_prod_(t, dh, &pl);
+    double corr = (((nh - ph) - pl) + nl - t*dl)/dh;
+    double r = t + corr;
+    r = odd ? -r : r;
+    return vm_finite_(x) ? (vm_fabs_(x) < 0x1p-27 ? x : r) : x - x;
 }
 
 #endif
