@@ -231,6 +231,8 @@ typedef struct mfmc_result {
 #define MFMC_FLAG_CLIPPED   0x02 /* an input was clipped to the .tir ranges */
 #define MFMC_FLAG_LOWSPEED  0x04 /* the low-speed model was active */
 #define MFMC_FLAG_BOTTOMED  0x08 /* the deflection reached the rim */
+#define MFMC_FLAG_UNCONVERGED 0x10 /* an iteration (MF 5.2/6.x rolling radius, RE-4) stopped
+                                      at its iteration limit, not at its tolerance */
 
 /* Number of doubles at the start of mfmc_result that match MFeval's 30 columns. */
 #define MFMC_RESULT_MFEVAL_COLUMNS 30

@@ -6,6 +6,7 @@
 #include <math.h>
 
 #include "mfmc/axes.h"
+#include "rotate.h"
 
 static int wrench_finite(const mfmc_wrench *w)
 {
@@ -15,21 +16,11 @@ static int wrench_finite(const mfmc_wrench *w)
 
 int mfmc_axes_w_to_c(const mfmc_wrench *w, double gamma, double r, mfmc_wrench *c)
 {
-    double s, co;
-    mfmc_wrench o;
     if (!w || !c)
         return MFMC_EINVAL;
     if (!wrench_finite(w) || !isfinite(gamma) || !isfinite(r))
         return MFMC_EDOMAIN;
-    s = sin(gamma);
-    co = cos(gamma);
-    o.fx = w->fx;                                 /* (C.28) */
-    o.fy = w->fy * co + w->fz * s;                /* (C.29) */
-    o.fz = -w->fy * s + w->fz * co;               /* (C.30) */
-    o.mx = w->mx + o.fy * r;                      /* (C.31) */
-    o.my = w->my * co + w->mz * s - w->fx * r;    /* (C.32) */
-    o.mz = -w->my * s + w->mz * co;               /* (C.33) */
-    *c = o;
+    mfmc_rotate_w_to_c(w, sin(gamma), cos(gamma), r, c); /* (C.28-C.33) */
     return MFMC_OK;
 }
 
@@ -82,15 +73,11 @@ int mfmc_axes_c_to_w_legacy(const mfmc_wrench *c, double gamma, double r, double
 
 int mfmc_axes_t_to_w_moments(double myt, double mzt, double gamma, double *myw, double *mzw)
 {
-    double s, co;
     if (!myw || !mzw)
         return MFMC_EINVAL;
     if (!isfinite(myt) || !isfinite(mzt) || !isfinite(gamma))
         return MFMC_EDOMAIN;
-    s = sin(gamma);
-    co = cos(gamma);
-    *myw = myt * co - mzt * s; /* (6.22) */
-    *mzw = myt * s + mzt * co; /* (6.23) */
+    mfmc_rotate_t_to_w(myt, mzt, sin(gamma), cos(gamma), myw, mzw); /* (6.22-6.23) */
     return MFMC_OK;
 }
 

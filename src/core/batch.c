@@ -1,22 +1,22 @@
 /*
  * batch.c -- structure-of-arrays evaluation of many points (mfmc/batch.h).
  *
- * Each point runs the scalar pipeline (mfmc_eval_steady / mfmc_eval_wheel), so a batch is
- * bit-identical to the scalar calls by construction.  Why not a vectorised pipeline: the
- * Magic Formula spends most of its time in atan, sin, cos, exp and pow; gcc vectorises a
- * loop around them only through glibc's libmvec (the _ZGV* variants), which rounds
- * differently from the scalar libm (up to 4 ulp) and would break the identity with the
- * scalar call that hosts rely on when they switch between the two.  The measurements
- * behind this choice are in tests/hardening/README.md.  gcc -fopt-info-vec confirms that this loop
- * is not vectorised (it calls the scalar pipeline); the batch saves the caller the loop,
- * and the wanted output fields are listed once per call so the scatter does not test
- * every field of every point.
+ * Results are bit-identical to the scalar calls.  The standard model of an MF 5.2 / 6.1
+ * tyre at steady state (without turn slip) runs vectorised, a block of points at a time,
+ * through mf6_batch.c, which compiles the scalar path's own source as one inlined loop body
+ * (mf6.h explains how, vmath.h supplies transcendental functions that vectorise and round
+ * like their scalar selves).  Every other case, and every point the kernel hands back (an
+ * input error, a value the sanitiser replaced, an unconverged RE-4), runs the scalar call
+ * mfmc_eval_steady / mfmc_eval_wheel.  The wanted output fields are listed once per call
+ * so the scatter does not test every field of every point.
  */
+#include <math.h>
 #include <stddef.h>
 #include <string.h>
 
 #include "mfmc/batch.h"
-#include "internal.h"
+#include "result.h"
+#include "stages.h"
 
 /* The field enumeration mirrors the doubles of mfmc_result from fx to dv_dt. */
 _Static_assert(offsetof(mfmc_result, dv_dt) - offsetof(mfmc_result, fx) ==
@@ -28,6 +28,17 @@ _Static_assert(offsetof(mfmc_result, kxk) - offsetof(mfmc_result, fx) ==
 _Static_assert(offsetof(mfmc_result, h) - offsetof(mfmc_result, fx) ==
                    MFMC_FIELD_H * sizeof(double),
                "mfmc_field order must follow mfmc_result");
+/* The block results of the kernel hold field f at element f * MFMC_MF6_BLOCK. */
+#define MFMC_COUNT_FIELD(f) +1
+_Static_assert(0 MFMC_RESULT_DOUBLES(MFMC_COUNT_FIELD) == MFMC_FIELD_COUNT,
+               "MFMC_RESULT_DOUBLES must list every double of mfmc_result");
+#undef MFMC_COUNT_FIELD
+_Static_assert(offsetof(mfmc_mf6_block_out, kxk) ==
+                   MFMC_FIELD_KXK * MFMC_MF6_BLOCK * sizeof(double),
+               "mfmc_mf6_block_out must follow mfmc_result");
+_Static_assert(offsetof(mfmc_mf6_block_out, dv_dt) ==
+                   MFMC_FIELD_DV_DT * MFMC_MF6_BLOCK * sizeof(double),
+               "mfmc_mf6_block_out must follow mfmc_result");
 
 static const char *const field_names[MFMC_FIELD_COUNT] = {
     "fx", "fy", "fz", "mx", "my", "mz", "kappa", "alpha", "gamma", "phit", "vx", "pressure",
@@ -91,10 +102,95 @@ static void fold(int *total, size_t *nfail, int st)
 
 static double opt_at(const double *a, size_t i) { return a ? a[i] : 0.0; }
 
+/* Point i through the scalar call. */
+static int steady_scalar(mfmc_tyre *t, const mfmc_options *opt, const mfmc_steady_batch *in,
+                         size_t i, mfmc_result *r)
+{
+    mfmc_steady_input p;
+    memset(&p, 0, sizeof p);
+    p.fz = in->fz[i];
+    p.kappa = in->kappa[i];
+    p.alpha = in->alpha[i];
+    p.gamma = in->gamma[i];
+    p.vx = in->vx[i];
+    p.phit = opt_at(in->phit, i);
+    p.pressure = opt_at(in->pressure, i);
+    p.omega = opt_at(in->omega, i);
+    p.has_omega = in->omega != NULL;
+    return mfmc_eval_steady(t, opt, &p, r);
+}
+
+/* Whether a call's points go through the vectorised kernel (mf6_batch.c). */
+static int steady_vectorised(mfmc_tyre *t, const mfmc_options *opt, mfmc_setup *s)
+{
+    if (t->family != MFMC_FAMILY_MF52 && t->family != MFMC_FAMILY_MF61)
+        return 0;
+    if (mfmc_eval_resolve(t, opt, s) != MFMC_OK)
+        return 0; /* every point fails in the scalar call, with its message */
+    return s->model == MFMC_MODEL_STANDARD && s->use_mode % 10 == 1;
+}
+
+/* The checks of mfmc_eval_steady that depend on the point (evaluate.c, begin). */
+static int steady_point_ok(const mfmc_mf6_block_in *b, size_t j, int has_omega)
+{
+    return isfinite(b->fz[j]) && isfinite(b->kappa[j]) && isfinite(b->alpha[j]) &&
+           isfinite(b->gamma[j]) && isfinite(b->vx[j]) && isfinite(b->phit[j]) &&
+           isfinite(b->pressure[j]) && (!has_omega || isfinite(b->omega[j])) &&
+           b->pressure[j] >= 0.0 && fabs(b->gamma[j]) <= MFMC_GAMMA_MAX;
+}
+
+/* Points [i0, i0 + m) through the kernel; the points it hands back through the scalar call. */
+static void steady_block(mfmc_tyre *t, const mfmc_options *opt, const mfmc_setup *s,
+                         const mfmc_steady_batch *in, size_t i0, size_t m,
+                         const mfmc_batch_out *out, const wanted *w, int *total,
+                         size_t *fails)
+{
+    mfmc_mf6_block_in b;
+    mfmc_mf6_block_out o;
+    const int has_omega = in->omega != NULL;
+    int ok[MFMC_MF6_BLOCK];
+
+    for (size_t j = 0; j < m; j++) {
+        size_t i = i0 + j;
+        b.fz[j] = in->fz[i];
+        b.kappa[j] = in->kappa[i];
+        b.alpha[j] = in->alpha[i];
+        b.gamma[j] = in->gamma[i];
+        b.vx[j] = in->vx[i];
+        b.phit[j] = opt_at(in->phit, i);
+        b.pressure[j] = opt_at(in->pressure, i);
+        b.omega[j] = opt_at(in->omega, i);
+        ok[j] = steady_point_ok(&b, j, has_omega);
+    }
+    mfmc_mf6_steady_block(&t->mf6, &t->p, t->family, s->use_mode, s->mirror, has_omega, m,
+                          &b, &o);
+    for (size_t j = 0; j < m; j++) {
+        size_t i = i0 + j;
+        int st;
+        if (!ok[j] || o.sanitised[j] || (o.flags[j] & MFMC_FLAG_UNCONVERGED)) {
+            mfmc_result r;
+            st = steady_scalar(t, opt, in, i, &r);
+            scatter(out, w, i, st, &r);
+            fold(total, fails, st);
+            continue;
+        }
+        /* evaluate.c, finish(): a clipped input is a warning */
+        st = (o.flags[j] & MFMC_FLAG_CLIPPED) ? MFMC_WARNING : o.status[j];
+        if (out->status)
+            out->status[i] = st;
+        for (int k = 0; k < w->n; k++)
+            out->field[w->id[k]][i] = (&o.fx[0])[(size_t)w->id[k] * MFMC_MF6_BLOCK + j];
+        if (out->flags)
+            out->flags[i] = o.flags[j];
+        fold(total, fails, st);
+    }
+}
+
 int mfmc_eval_steady_batch(mfmc_tyre *t, const mfmc_options *opt, size_t n,
                            const mfmc_steady_batch *in, const mfmc_batch_out *out,
                            size_t *nfail)
 {
+    mfmc_setup s;
     wanted w;
     size_t fails = 0;
     int total = MFMC_OK;
@@ -108,23 +204,17 @@ int mfmc_eval_steady_batch(mfmc_tyre *t, const mfmc_options *opt, size_t n,
         return mfmc_fail(t, MFMC_EINVAL, "mfmc_eval_steady_batch: NULL inputs, outputs or "
                                          "required input array (fz, kappa, alpha, gamma, vx)");
     list_wanted(out, &w);
-    for (size_t i = 0; i < n; i++) {
-        mfmc_steady_input p;
-        mfmc_result r;
-        int st;
-        memset(&p, 0, sizeof p);
-        p.fz = in->fz[i];
-        p.kappa = in->kappa[i];
-        p.alpha = in->alpha[i];
-        p.gamma = in->gamma[i];
-        p.vx = in->vx[i];
-        p.phit = opt_at(in->phit, i);
-        p.pressure = opt_at(in->pressure, i);
-        p.omega = opt_at(in->omega, i);
-        p.has_omega = in->omega != NULL;
-        st = mfmc_eval_steady(t, opt, &p, &r);
-        scatter(out, &w, i, st, &r);
-        fold(&total, &fails, st);
+    if (steady_vectorised(t, opt, &s)) {
+        for (size_t i0 = 0; i0 < n; i0 += MFMC_MF6_BLOCK)
+            steady_block(t, opt, &s, in, i0, n - i0 < MFMC_MF6_BLOCK ? n - i0 : MFMC_MF6_BLOCK,
+                         out, &w, &total, &fails);
+    } else {
+        for (size_t i = 0; i < n; i++) {
+            mfmc_result r;
+            int st = steady_scalar(t, opt, in, i, &r);
+            scatter(out, &w, i, st, &r);
+            fold(&total, &fails, st);
+        }
     }
     if (nfail)
         *nfail = fails;

@@ -16,14 +16,8 @@
 #include <string.h>
 
 #include "mfmc/axes.h"
+#include "result.h"
 #include "stages.h"
-
-/* Everything one evaluation needs to know about how to evaluate. */
-typedef struct eval_setup {
-    int model;    /* MFMC_MODEL_LEGACY / IMPROVED / STANDARD */
-    int use_mode; /* 111 .. 222 */
-    double mirror; /* -1 when the tyre is mounted opposite to its TYRESIDE */
-} eval_setup;
 
 static int valid_use_mode(int m)
 {
@@ -35,7 +29,7 @@ static int valid_use_mode(int m)
 /* The model a call uses: the option, else the file's MC_MODEL, else the family's default
  * (motorcycle form: improved; MF 5.2/6.x: legacy when the file's USE_MODE hundreds digit
  * is 2, TNO's "smooth road contact, circular cross section, motorcycles", else standard). */
-static int resolve(mfmc_tyre *t, const mfmc_options *opt, eval_setup *s)
+int mfmc_eval_resolve(mfmc_tyre *t, const mfmc_options *opt, mfmc_setup *s)
 {
     int model = opt ? opt->model : 0;
     int use_mode = opt ? opt->use_mode : 0;
@@ -69,40 +63,6 @@ static int resolve(mfmc_tyre *t, const mfmc_options *opt, eval_setup *s)
     return MFMC_OK;
 }
 
-/* Mirror the lateral quantities of a result (y -> -y). */
-static void mirror_result(mfmc_result *r)
-{
-    r->fy = -r->fy;
-    r->mx = -r->mx;
-    r->mz = -r->mz;
-    r->alpha = -r->alpha;
-    r->gamma = -r->gamma;
-    r->phit = -r->phit;
-    r->fyc = -r->fyc;
-    r->mxc = -r->mxc;
-    r->mzc = -r->mzc;
-    r->mzt = -r->mzt;
-    r->ua = -r->ua;
-    r->ya = -r->ya;
-    r->mzr = -r->mzr;
-}
-
-/* Replace any non-finite output by 0 (a last line of defence: the stages are written
- * to be finite, and the tests sweep the domain to show it). */
-static int sanitise(mfmc_result *r)
-{
-    double *d = &r->fx;
-    size_t n = (size_t)(&r->dv_dt - &r->fx) + 1;
-    int bad = 0;
-    for (size_t i = 0; i < n; i++) {
-        if (!isfinite(d[i])) {
-            d[i] = 0.0;
-            bad = 1;
-        }
-    }
-    return bad;
-}
-
 /* Fill the C-axis wrench of a result from its W-axis one with transfer radius r. */
 static void transfer_to_c(mfmc_result *r, double gamma, double radius)
 {
@@ -121,7 +81,7 @@ static void transfer_to_c(mfmc_result *r, double gamma, double radius)
 /* The Magic Formula part of one point, for either family: fills the W forces fx, fy, mx,
  * the MF aligning moment (into *mz_mf) and, for MF 5.2/6.x, the MF rolling resistance
  * (into *my_mf), plus the MF outputs (t, mu, stiffnesses, relaxation lengths). */
-static int magic_formula(mfmc_tyre *t, const eval_setup *s, double fz, double kappa,
+static int magic_formula(mfmc_tyre *t, const mfmc_setup *s, double fz, double kappa,
                          double alpha, double gamma, double vx, double phit,
                          double pressure, double omega, int has_omega, mfmc_result *r,
                          double *mz_mf, double *my_mf)
@@ -193,7 +153,7 @@ static int magic_formula(mfmc_tyre *t, const eval_setup *s, double fz, double ka
  * rolling resistance and the transfer to C.  c holds the contact geometry for (gamma,
  * rho), cz the vertical tangent stiffness.
  */
-static int thesis_point(mfmc_tyre *t, const eval_setup *s, double fz, double kappa,
+static int thesis_point(mfmc_tyre *t, const mfmc_setup *s, double fz, double kappa,
                         double alpha, double gamma, double vx, double phit, double pressure,
                         double omega, int has_omega, const mfmc_contact *c, double cz,
                         double re, mfmc_result *r)
@@ -269,12 +229,9 @@ static int finite_steady(const mfmc_steady_input *in)
            isfinite(in->pressure) && (!in->has_omega || isfinite(in->omega));
 }
 
-/* |gamma| must stay below 90 degrees: the wheel would lie flat on the road. */
-#define MFMC_GAMMA_MAX 1.5620696805349486 /* 89.5 degrees */
-
 /* The checks shared by both levels, then the setup of the call. */
 static int begin(mfmc_tyre *t, const mfmc_options *opt, const char *name, int have_io,
-                 int finite, double pressure, double gamma, eval_setup *s)
+                 int finite, double pressure, double gamma, mfmc_setup *s)
 {
     if (!have_io)
         return mfmc_fail(t, MFMC_EINVAL, "%s: NULL input or output", name);
@@ -285,17 +242,16 @@ static int begin(mfmc_tyre *t, const mfmc_options *opt, const char *name, int ha
     if (fabs(gamma) > MFMC_GAMMA_MAX)
         return mfmc_fail(t, MFMC_EDOMAIN, "%s: camber %g rad is beyond +-89.5 degrees",
                          name, gamma);
-    return resolve(t, opt, s);
+    return mfmc_eval_resolve(t, opt, s);
 }
 
-static int finish(mfmc_tyre *t, const eval_setup *s, int st, mfmc_result *tmp,
+static int finish(mfmc_tyre *t, const mfmc_setup *s, int st, mfmc_result *tmp,
                   mfmc_result *out)
 {
     if (st != MFMC_OK && st != MFMC_WARNING)
         return st;
-    if (s->mirror < 0.0)
-        mirror_result(tmp);
-    if (sanitise(tmp))
+    mfmc_result_mirror(tmp, s->mirror);
+    if (mfmc_result_sanitise(tmp))
         st = mfmc_fail(t, MFMC_WARNING, "a non-finite intermediate value was replaced by 0");
     if (tmp->flags & MFMC_FLAG_CLIPPED)
         st = MFMC_WARNING;
@@ -304,10 +260,27 @@ static int finish(mfmc_tyre *t, const eval_setup *s, int st, mfmc_result *tmp,
     return st;
 }
 
+/* The MF 5.2/6.x input of a steady-state point (alpha, gamma, phit mirrored). */
+static void standard_input(const mfmc_steady_input *in, const mfmc_setup *s, double alpha,
+                           double gamma, double phit, mfmc_mf_input *mi)
+{
+    memset(mi, 0, sizeof *mi);
+    mi->fz = in->fz;
+    mi->kappa = in->kappa;
+    mi->alpha = alpha;
+    mi->gamma = gamma;
+    mi->vx = in->vx;
+    mi->phit = phit;
+    mi->pressure = in->pressure;
+    mi->omega = in->omega;
+    mi->has_omega = in->has_omega;
+    mi->use_mode = s->use_mode;
+}
+
 int mfmc_eval_steady(mfmc_tyre *t, const mfmc_options *opt, const mfmc_steady_input *in,
                      mfmc_result *out)
 {
-    eval_setup s;
+    mfmc_setup s;
     mfmc_result r;
     double gamma, alpha, phit;
     int st;
@@ -325,27 +298,12 @@ int mfmc_eval_steady(mfmc_tyre *t, const mfmc_options *opt, const mfmc_steady_in
 
     if (s.model == MFMC_MODEL_STANDARD) {
         mfmc_mf_input mi;
-        memset(&mi, 0, sizeof mi);
-        mi.fz = in->fz;
-        mi.kappa = in->kappa;
-        mi.alpha = alpha;
-        mi.gamma = gamma;
-        mi.vx = in->vx;
-        mi.phit = phit;
-        mi.pressure = in->pressure;
-        mi.omega = in->omega;
-        mi.has_omega = in->has_omega;
-        mi.use_mode = s.use_mode;
-        st = mfmc_mf6_eval(&t->mf6, &t->p, t->family, &mi, &r);
+        standard_input(in, &s, alpha, gamma, phit, &mi);
+        st = mfmc_mf6_check(t->family, &mi);
+        if (st == MFMC_OK)
+            st = mfmc_standard_steady(&t->mf6, &t->p, t->family, &mi, &r);
         if (st != MFMC_OK && st != MFMC_WARNING)
             return mfmc_fail(t, st, "MF %d evaluation failed", t->family);
-        r.model = s.model;
-        r.h = r.rl * cos(gamma);
-        r.reo = t->g.r0;
-        mfmc_axes_w_to_t_moments(r.my, r.mz, gamma, &r.myt, &r.mzt);
-        transfer_to_c(&r, gamma, r.rl);
-        if (r.fz > 0.0 && r.rl > 0.0)
-            r.fr = -r.my / (r.fz * r.rl);
     } else {
         int improved = s.model == MFMC_MODEL_IMPROVED;
         double fz = in->fz > 0.0 ? in->fz : 0.0;
@@ -371,7 +329,7 @@ static int finite_wheel(const mfmc_wheel_input *in)
 
 /* Relaxation lengths at (fz, gamma): they do not depend on the slips in either family,
  * so one evaluation at zero slip gives those of the point. */
-static void relaxation_lengths(mfmc_tyre *t, const eval_setup *s, double fz, double gamma,
+static void relaxation_lengths(mfmc_tyre *t, const mfmc_setup *s, double fz, double gamma,
                                double vx, double pressure, double *sk, double *sa)
 {
     mfmc_result r;
@@ -389,7 +347,7 @@ static void relaxation_lengths(mfmc_tyre *t, const eval_setup *s, double fz, dou
 int mfmc_eval_wheel(mfmc_tyre *t, const mfmc_options *opt, const mfmc_wheel_input *in,
                     mfmc_result *out)
 {
-    eval_setup s;
+    mfmc_setup s;
     mfmc_result r;
     mfmc_contact c;
     mfmc_slip sl;
@@ -450,7 +408,7 @@ int mfmc_eval_wheel(mfmc_tyre *t, const mfmc_options *opt, const mfmc_wheel_inpu
         mfmc_slip_steady(in->vx, vy, in->omega, re, vlow, &sl);
     }
     {
-        eval_setup sp = s;
+        mfmc_setup sp = s;
         if (s.model == MFMC_MODEL_STANDARD)
             sp.model = MFMC_MODEL_LEGACY; /* W-axis rolling resistance, Rl transfer */
         /* has_omega = 2: the host's spin is a measurement, used even when exactly 0 */

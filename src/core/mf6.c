@@ -22,7 +22,7 @@
 /* 2^-52, added by MFeval to a user-supplied omega (RE-5, Q-14). */
 #define MF6_EPS52 2.220446049250313e-16
 
-int mfmc_mf6_prepare(mfmc_mf6_const *c, const mfmc_params *p, char *errbuf, size_t errlen)
+MFMC_MF6_FN int mfmc_mf6_prepare(mfmc_mf6_const *c, const mfmc_params *p, char *errbuf, size_t errlen)
 {
     double k, disc;
 
@@ -78,10 +78,9 @@ int mfmc_mf6_prepare(mfmc_mf6_const *c, const mfmc_params *p, char *errbuf, size
     return MFMC_OK;
 }
 
-static double sgn(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
 
 /* Clip x to [lo, hi] as MFeval does (§0); sets *hit when x changed. */
-static double clip(double x, double lo, double hi, int *hit)
+MFMC_MF6_LOCAL double clip(double x, double lo, double hi, int *hit)
 {
     double y = x;
     if (y < lo)
@@ -93,25 +92,25 @@ static double clip(double x, double lo, double hi, int *hit)
     return y;
 }
 
-double mfmc_mf6_romega(const mfmc_params *p, const mfmc_mf6_const *c, double omega)
+MFMC_MF6_FN double mfmc_mf6_romega(const mfmc_params *p, const mfmc_mf6_const *c, double omega)
 {
     double v = omega * c->r0_v0;
     return p->UNLOADED_RADIUS * (p->Q_RE0 + p->Q_V1 * v * v); /* RE-2 */
 }
 
-double mfmc_mf6_re(const mfmc_params *p, const mfmc_mf6_point *pt, double romega)
+MFMC_MF6_FN double mfmc_mf6_re(const mfmc_params *p, const mfmc_mf6_point *pt, double romega)
 {
     return romega - mfmc_mf6_re_defl(p, pt);
 }
 
-double mfmc_mf6_re_defl(const mfmc_params *p, const mfmc_mf6_point *pt)
+MFMC_MF6_FN double mfmc_mf6_re_defl(const mfmc_params *p, const mfmc_mf6_point *pt)
 {
     double f = pt->fz_u / p->FNOMIN;
     /* RE-3: the part that does not depend on omega */
     return (p->FNOMIN / pt->czp) * (p->DREFF * atan(p->BREFF * f) + p->FREFF * f);
 }
 
-void mfmc_mf6_point_init(const mfmc_mf6_const *c, const mfmc_params *p, int family,
+MFMC_MF6_FN void mfmc_mf6_point_init(const mfmc_mf6_const *c, const mfmc_params *p, int family,
                          const mfmc_mf_input *in, mfmc_mf6_point *pt)
 {
     const double vx = in->vx;
@@ -121,7 +120,7 @@ void mfmc_mf6_point_init(const mfmc_mf6_const *c, const mfmc_params *p, int fami
     pt->family = family;
     pt->limits = (um / 100) == 1;     /* UM-1 */
     pt->star = (um / 10) % 10 == 2;
-    pt->turnslip = um % 10 == 2;
+    pt->turnslip = !MFMC_MF6_VECTOR && um % 10 == 2; /* the batch kernel has none */
 
     /* IN-1 ... IN-3 */
     pt->fz_u = in->fz < 0.0 ? 0.0 : in->fz;
@@ -141,7 +140,8 @@ void mfmc_mf6_point_init(const mfmc_mf6_const *c, const mfmc_params *p, int fami
     pt->clipped = 0;
     pt->ws = 1.0;
     pt->wl = 1.0;
-    pt->sgn_vx = sgn(vx);
+    pt->re_unconverged = 0;
+    pt->sgn_vx = mfmc_mf6_sgn(vx);
 
     if (pt->limits) {
         double s;
@@ -197,12 +197,22 @@ void mfmc_mf6_point_init(const mfmc_mf6_const *c, const mfmc_params *p, int fami
             double re_old = p->UNLOADED_RADIUS, re = 0.965 * p->UNLOADED_RADIUS;
             double omega = 0.0, romega = p->UNLOADED_RADIUS * p->Q_RE0;
             const double vr = in->kappa * vx + vx;
-            for (int it = 0; it < 200 && fabs(re_old - re) > 1e-9; it++) {
-                re_old = re;
-                omega = vr / re;
-                romega = mfmc_mf6_romega(p, c, omega);
-                re = romega - defl;
+            /* The vectorised batch runs a fixed number of passes, each lane keeping its
+             * values once converged (the same doubles as the early exit), and hands a
+             * point that has not converged by then back to this scalar loop. */
+            for (int it = 0; it < (MFMC_MF6_VECTOR ? MFMC_MF6_RE4_LANE_PASSES : 200); it++) {
+                const int go = fabs(re_old - re) > 1e-9;
+                double om, rom;
+                if (!MFMC_MF6_VECTOR && !go)
+                    break;
+                om = vr / re;
+                rom = mfmc_mf6_romega(p, c, om);
+                re_old = go ? re : re_old;
+                omega = go ? om : omega;
+                romega = go ? rom : romega;
+                re = go ? rom - defl : re;
             }
+            pt->re_unconverged = fabs(re_old - re) > 1e-9;
             pt->omega = omega;
             pt->omega_ts = omega;
             pt->romega = romega;
@@ -246,7 +256,7 @@ void mfmc_mf6_point_init(const mfmc_mf6_const *c, const mfmc_params *p, int fami
 }
 
 /* Replace a non-finite value by 0 (the last line of defence; src/core/mf6.md). */
-static double finite_or_zero(double x, int *bad)
+MFMC_MF6_LOCAL double finite_or_zero(double x, int *bad)
 {
     if (isfinite(x))
         return x;
@@ -254,8 +264,8 @@ static double finite_or_zero(double x, int *bad)
     return 0.0;
 }
 
-int mfmc_mf6_eval(const mfmc_mf6_const *c, const mfmc_params *p, int family,
-                  const mfmc_mf_input *in, mfmc_result *out)
+MFMC_MF6_FN int mfmc_mf6_eval_point(const mfmc_mf6_const *c, const mfmc_params *p, int family,
+                                     const mfmc_mf_input *in, mfmc_result *out)
 {
     mfmc_mf6_point pt;
     mfmc_mf6_fx0_out fx0;
@@ -264,23 +274,7 @@ int mfmc_mf6_eval(const mfmc_mf6_const *c, const mfmc_params *p, int family,
     double gxa, gyk, svyk, fx, fy, mx, my, mz, t, mzr, s;
     double kyap, kk2, tar, tat, areq, ateq, u;
     double rho, rl, cz, two_a, two_b, cxc, cyc, sigx, sigy;
-    int um, bad = 0, st = MFMC_OK;
-
-    if (!c || !p || !in || !out)
-        return MFMC_EINVAL;
-    if (family != MFMC_FAMILY_MF52 && family != MFMC_FAMILY_MF61 &&
-        family != MFMC_FAMILY_MF62)
-        return MFMC_EINVAL;
-    um = in->use_mode;
-    if (um / 100 < 1 || um / 100 > 2 || (um / 10) % 10 < 1 || (um / 10) % 10 > 2 ||
-        um % 10 < 1 || um % 10 > 2 || um > 222)
-        return MFMC_EINVAL;
-    if (!isfinite(in->fz) || !isfinite(in->kappa) || !isfinite(in->alpha) ||
-        !isfinite(in->gamma) || !isfinite(in->vx) || !isfinite(in->phit) ||
-        !isfinite(in->pressure) || (in->has_omega && !isfinite(in->omega)))
-        return MFMC_EDOMAIN;
-    if (in->pressure < 0.0)
-        return MFMC_EDOMAIN;
+    int bad = 0, st = MFMC_OK;
 
     mfmc_mf6_point_init(c, p, family, in, &pt);
 
@@ -304,8 +298,8 @@ int mfmc_mf6_eval(const mfmc_mf6_const *c, const mfmc_params *p, int family,
     kk2 = (fx0.kxk / kyap) * (fx0.kxk / kyap) * pt.kappa * pt.kappa;
     tar = tan(mz0.ar);
     tat = tan(mz0.at);
-    areq = atan(sqrt(tar * tar + kk2)) * sgn(mz0.ar);             /* MZC-1 */
-    ateq = atan(sqrt(tat * tat + kk2)) * sgn(mz0.at);             /* MZC-2 */
+    areq = atan(sqrt(tar * tar + kk2)) * mfmc_mf6_sgn(mz0.ar);             /* MZC-1 */
+    ateq = atan(sqrt(tat * tat + kk2)) * mfmc_mf6_sgn(mz0.at);             /* MZC-2 */
     s = p->UNLOADED_RADIUS * (p->SSZ1 + p->SSZ2 * (fy * c->inv_fz0) +
                               (p->SSZ3 + p->SSZ4 * pt.dfz) * pt.gamma) * p->LS; /* MZC-3 */
     if (pt.turnslip) {
@@ -380,7 +374,37 @@ int mfmc_mf6_eval(const mfmc_mf6_const *c, const mfmc_params *p, int family,
         out->flags |= MFMC_FLAG_LOWSPEED;
     if (pt.fz_u <= 0.0)
         out->flags |= MFMC_FLAG_LIFTOFF;
+    if (pt.re_unconverged)
+        out->flags |= MFMC_FLAG_UNCONVERGED;
     if (bad)
         st = MFMC_WARNING;
     return st;
+}
+
+MFMC_MF6_FN int mfmc_mf6_check(int family, const mfmc_mf_input *in)
+{
+    const int um = in->use_mode;
+    if (family != MFMC_FAMILY_MF52 && family != MFMC_FAMILY_MF61 &&
+        family != MFMC_FAMILY_MF62)
+        return MFMC_EINVAL;
+    if (um / 100 < 1 || um / 100 > 2 || (um / 10) % 10 < 1 || (um / 10) % 10 > 2 ||
+        um % 10 < 1 || um % 10 > 2 || um > 222)
+        return MFMC_EINVAL;
+    if (!isfinite(in->fz) || !isfinite(in->kappa) || !isfinite(in->alpha) ||
+        !isfinite(in->gamma) || !isfinite(in->vx) || !isfinite(in->phit) ||
+        !isfinite(in->pressure) || (in->has_omega && !isfinite(in->omega)))
+        return MFMC_EDOMAIN;
+    if (in->pressure < 0.0)
+        return MFMC_EDOMAIN;
+    return MFMC_OK;
+}
+
+MFMC_MF6_FN int mfmc_mf6_eval(const mfmc_mf6_const *c, const mfmc_params *p, int family,
+                              const mfmc_mf_input *in, mfmc_result *out)
+{
+    int st;
+    if (!c || !p || !in || !out)
+        return MFMC_EINVAL;
+    st = mfmc_mf6_check(family, in);
+    return st != MFMC_OK ? st : mfmc_mf6_eval_point(c, p, family, in, out);
 }

@@ -12,7 +12,31 @@
 #ifndef MFMC_MF6_H
 #define MFMC_MF6_H
 
+#include <math.h>
+
 #include "mfmc/mfmc.h"
+
+/*
+ * How the stage functions are compiled.  In libmfmc they are ordinary external functions
+ * (MFMC_MF6_FN empty, MFMC_MF6_LOCAL static).  The batch translation unit mf6_batch.c
+ * compiles the same source text once more with both set to always-inlined static
+ * functions, so that the compiler sees one straight-line loop body and vectorises it; the
+ * operations are the same, so a batch point gives the scalar call's doubles.  Code here must
+ * therefore stay free of calls into libm in the paths the batch takes (vmath.h), and of
+ * loops whose trip count depends on the point, except where MFMC_MF6_VECTOR bounds them.
+ */
+#ifndef MFMC_MF6_FN
+#define MFMC_MF6_FN
+#define MFMC_MF6_LOCAL static
+#define MFMC_MF6_VECTOR 0
+#endif
+
+/* sgn, and sgn+ (sgn+(0) = +1) of mf6-equations.md §0 */
+static inline double mfmc_mf6_sgn(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
+static inline double mfmc_mf6_sgnp(double x) { return x < 0.0 ? -1.0 : 1.0; }
+
+/* cos(atan(x)) = 1/sqrt(1 + x^2): one square root instead of two transcendental calls. */
+static inline double mfmc_mf6_cos_atan(double x) { return 1.0 / sqrt(1.0 + x * x); }
 
 /* Constants of the MF 5.2/6.x family derived once per tyre (mfmc_mf6_prepare). */
 typedef struct mfmc_mf6_const {
@@ -71,7 +95,12 @@ typedef struct mfmc_mf6_point {
     double zeta0, zeta1, zeta2, zeta3, zeta5, zeta6;
     double shyp;         /* TS-14 */
     double kya0;         /* TS-12 (Kya0, without the epsilon) */
+    int re_unconverged;  /* RE-4 stopped at its pass limit */
 } mfmc_mf6_point;
+
+/* Passes of RE-4 a vectorised batch lane runs before handing the point to the scalar loop
+ * (which allows 200); the example MF 6.1 tyre needs 3 to 5 at road speeds. */
+#define MFMC_MF6_RE4_LANE_PASSES 8
 
 /* Results of one Fy0 evaluation (§3.2) */
 typedef struct mfmc_mf6_fy0_out {
@@ -92,7 +121,7 @@ typedef struct mfmc_mf6_mz0_out {
 
 /* Derive the constants (called by mfmc_tyre_create); returns MFMC_OK or MFMC_EPARAM with
  * a message in errbuf naming the key. */
-int mfmc_mf6_prepare(mfmc_mf6_const *c, const mfmc_params *p, char *errbuf, size_t errlen);
+MFMC_MF6_FN int mfmc_mf6_prepare(mfmc_mf6_const *c, const mfmc_params *p, char *errbuf, size_t errlen);
 
 /* Evaluate one point exactly as MFeval 4.3.1 does (row-wise): fills every MFeval column
  * (the first MFMC_RESULT_MFEVAL_COLUMNS fields of *out, ikya = 0) and out->flags; no
@@ -100,73 +129,127 @@ int mfmc_mf6_prepare(mfmc_mf6_const *c, const mfmc_params *p, char *errbuf, size
  * resort sanitiser replaced a non-finite value by 0 (src/core/mf6.md); MFMC_EDOMAIN (nothing
  * written) for a NaN/Inf input or a negative pressure; MFMC_EINVAL (nothing written) for a
  * NULL pointer, a family other than MF52/MF61/MF62 or a use mode outside 111 ... 222. */
-int mfmc_mf6_eval(const mfmc_mf6_const *c, const mfmc_params *p, int family,
+MFMC_MF6_FN int mfmc_mf6_eval(const mfmc_mf6_const *c, const mfmc_params *p, int family,
                   const mfmc_mf_input *in, mfmc_result *out);
+
+/* The two halves of mfmc_mf6_eval: the input checks (MFMC_OK, or the status above), and
+ * the evaluation of a checked point (no checks; what the vectorised batch runs). */
+MFMC_MF6_FN int mfmc_mf6_check(int family, const mfmc_mf_input *in);
+MFMC_MF6_FN int mfmc_mf6_eval_point(const mfmc_mf6_const *c, const mfmc_params *p, int family,
+                                    const mfmc_mf_input *in, mfmc_result *out);
+
+/* The standard model's steady state at a checked point (standard.c): mfmc_mf6_eval_point,
+ * then the T moments and the transfer to C with Rl; *r is cleared first.  Returns as
+ * mfmc_mf6_eval_point. */
+MFMC_MF6_FN int mfmc_standard_steady(const mfmc_mf6_const *c, const mfmc_params *p,
+                                     int family, const mfmc_mf_input *in, mfmc_result *r);
+
+/* ---- the vectorised batch kernel (mf6_batch.c) ----------------------------------------- */
+
+/* Points per block of the batch kernel. */
+#define MFMC_MF6_BLOCK 32
+
+/* A block's inputs, as mfmc_steady_input (not mirrored; every array filled). */
+typedef struct mfmc_mf6_block_in {
+    double fz[MFMC_MF6_BLOCK], kappa[MFMC_MF6_BLOCK], alpha[MFMC_MF6_BLOCK];
+    double gamma[MFMC_MF6_BLOCK], vx[MFMC_MF6_BLOCK], phit[MFMC_MF6_BLOCK];
+    double pressure[MFMC_MF6_BLOCK], omega[MFMC_MF6_BLOCK];
+} mfmc_mf6_block_in;
+
+/* A block's results: the doubles of mfmc_result as arrays, in mfmc_result's order, then
+ * flags, the status of mfmc_mf6_eval_point and whether the sanitiser replaced a value. */
+typedef struct mfmc_mf6_block_out {
+    double fx[MFMC_MF6_BLOCK], fy[MFMC_MF6_BLOCK], fz[MFMC_MF6_BLOCK];
+    double mx[MFMC_MF6_BLOCK], my[MFMC_MF6_BLOCK], mz[MFMC_MF6_BLOCK];
+    double kappa[MFMC_MF6_BLOCK], alpha[MFMC_MF6_BLOCK], gamma[MFMC_MF6_BLOCK];
+    double phit[MFMC_MF6_BLOCK], vx[MFMC_MF6_BLOCK], pressure[MFMC_MF6_BLOCK];
+    double re[MFMC_MF6_BLOCK], rho[MFMC_MF6_BLOCK], two_a[MFMC_MF6_BLOCK];
+    double t[MFMC_MF6_BLOCK], mux[MFMC_MF6_BLOCK], muy[MFMC_MF6_BLOCK];
+    double omega[MFMC_MF6_BLOCK], rl[MFMC_MF6_BLOCK], two_b[MFMC_MF6_BLOCK];
+    double mzr[MFMC_MF6_BLOCK], cx[MFMC_MF6_BLOCK], cy[MFMC_MF6_BLOCK];
+    double cz[MFMC_MF6_BLOCK], kya[MFMC_MF6_BLOCK], sigmax[MFMC_MF6_BLOCK];
+    double sigmay[MFMC_MF6_BLOCK], ikya[MFMC_MF6_BLOCK], kxk[MFMC_MF6_BLOCK];
+    double fxc[MFMC_MF6_BLOCK], fyc[MFMC_MF6_BLOCK], fzc[MFMC_MF6_BLOCK];
+    double mxc[MFMC_MF6_BLOCK], myc[MFMC_MF6_BLOCK], mzc[MFMC_MF6_BLOCK];
+    double myt[MFMC_MF6_BLOCK], mzt[MFMC_MF6_BLOCK], reo[MFMC_MF6_BLOCK];
+    double ua[MFMC_MF6_BLOCK], va[MFMC_MF6_BLOCK], ya[MFMC_MF6_BLOCK];
+    double h[MFMC_MF6_BLOCK], r_transfer[MFMC_MF6_BLOCK], fr[MFMC_MF6_BLOCK];
+    double du_dt[MFMC_MF6_BLOCK], dv_dt[MFMC_MF6_BLOCK];
+    int flags[MFMC_MF6_BLOCK], status[MFMC_MF6_BLOCK], sanitised[MFMC_MF6_BLOCK];
+} mfmc_mf6_block_out;
+
+/* Evaluate m <= MFMC_MF6_BLOCK checked points of an MF 5.2 or MF 6.1 tyre (family) in the
+ * standard model, steady state, use mode without turn slip (units digit 1), mirror +-1 as
+ * mfmc_eval_steady; has_omega as mfmc_mf_input.  A lane with MFMC_FLAG_UNCONVERGED or
+ * sanitised set must be evaluated again by the scalar call. */
+void mfmc_mf6_steady_block(const mfmc_mf6_const *c, const mfmc_params *p, int family,
+                           int use_mode, double mirror, int has_omega, size_t m,
+                           const mfmc_mf6_block_in *in, mfmc_mf6_block_out *o);
 
 /* ---- stages (mf6.c, mf6_slip.c, mf6_vertical.c) ---------------------------------------- */
 
 /* §1, §2: use mode, input processing, Re/omega, basic quantities, turn-slip spin. */
-void mfmc_mf6_point_init(const mfmc_mf6_const *c, const mfmc_params *p, int family,
+MFMC_MF6_FN void mfmc_mf6_point_init(const mfmc_mf6_const *c, const mfmc_params *p, int family,
                          const mfmc_mf_input *in, mfmc_mf6_point *pt);
 
 /* RE-2, RE-3: Romega and Re at the spin omega (pt->czp, pt->fz_u set). */
-double mfmc_mf6_romega(const mfmc_params *p, const mfmc_mf6_const *c, double omega);
-double mfmc_mf6_re(const mfmc_params *p, const mfmc_mf6_point *pt, double romega);
+MFMC_MF6_FN double mfmc_mf6_romega(const mfmc_params *p, const mfmc_mf6_const *c, double omega);
+MFMC_MF6_FN double mfmc_mf6_re(const mfmc_params *p, const mfmc_mf6_point *pt, double romega);
 /* RE-3's omega-independent term (Fz0/Cz_p)(DREFF atan(BREFF Fz/Fz0) + FREFF Fz/Fz0). */
-double mfmc_mf6_re_defl(const mfmc_params *p, const mfmc_mf6_point *pt);
+MFMC_MF6_FN double mfmc_mf6_re_defl(const mfmc_params *p, const mfmc_mf6_point *pt);
 
 /* TS-6 ... TS-14: the turn-slip factors that do not depend on gamma* (needs pt->phi). */
-void mfmc_mf6_turnslip(const mfmc_mf6_const *c, const mfmc_params *p, mfmc_mf6_point *pt);
+MFMC_MF6_FN void mfmc_mf6_turnslip(const mfmc_mf6_const *c, const mfmc_params *p, mfmc_mf6_point *pt);
 
 /* §3.1 Fx0 (FX0-1 ... FX0-12). */
-void mfmc_mf6_fx0(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
+MFMC_MF6_FN void mfmc_mf6_fx0(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
                   mfmc_mf6_fx0_out *o);
 
 /* §3.2 Fy0 at camber gs (gamma*; the main call passes pt->gs, Mz's Fy0|gamma=0 passes 0). */
-void mfmc_mf6_fy0(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
+MFMC_MF6_FN void mfmc_mf6_fy0(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
                   double gs, mfmc_mf6_fy0_out *o);
 
 /* §3.3 Mz0 coefficients from the main Fy0 call. */
-void mfmc_mf6_mz0(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
+MFMC_MF6_FN void mfmc_mf6_mz0(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
                   const mfmc_mf6_fy0_out *fy0, mfmc_mf6_mz0_out *o);
 
 /* FXC-1 ... FXC-7: Gxa;  FYC-1 ... FYC-9: Gyk and SVyk (after FYC-10). */
-double mfmc_mf6_gxa(const mfmc_params *p, const mfmc_mf6_point *pt);
-double mfmc_mf6_gyk(const mfmc_params *p, const mfmc_mf6_point *pt, double muy,
+MFMC_MF6_FN double mfmc_mf6_gxa(const mfmc_params *p, const mfmc_mf6_point *pt);
+MFMC_MF6_FN double mfmc_mf6_gyk(const mfmc_params *p, const mfmc_mf6_point *pt, double muy,
                     double *svyk);
 
 /* TS-21 with the finite rules of src/core/mf6.md: the real part of
  * cos(zeta7 * u) for x = Mzp90 / |Drp|, u = atan(Br alpha_r,eq). */
-double mfmc_mf6_cos_cr(double x, double u);
+MFMC_MF6_FN double mfmc_mf6_cos_cr(double x, double u);
 
 /* TS-20, TS-21: zeta7's argument x = Mzp90/|Drp| (gyk from FYC-9), with the finite
  * limits of src/core/mf6.md where MFeval divides 0 by 0 (Q-1) or by 0 (Q-2). */
-double mfmc_mf6_cr_arg(const mfmc_params *p, const mfmc_mf6_point *pt,
+MFMC_MF6_FN double mfmc_mf6_cr_arg(const mfmc_params *p, const mfmc_mf6_point *pt,
                        const mfmc_mf6_mz0_out *mz0, double gyk);
 
 /* Largest |Mzp90/|Drp|| used by TS-21 (src/core/mf6.md, Q-2). */
 #define MFMC_MF6_CR_ARG_MAX 1.0e4
 
 /* MX-1, MX-2 (fy combined) and MY-1 ... MY-7 (fx combined). */
-double mfmc_mf6_mx(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
+MFMC_MF6_FN double mfmc_mf6_mx(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
                    double fy);
-double mfmc_mf6_my(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
+MFMC_MF6_FN double mfmc_mf6_my(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
                    double fx);
 
 /* §8 vertical: rho, Rl, Cz (fx, fy combined).  Returns 1 when a finite-value rule of
  * src/core/mf6.md replaced MFeval's result (Q-16, Q-17). */
-int mfmc_mf6_vertical(const mfmc_mf6_const *c, const mfmc_params *p,
+MFMC_MF6_FN int mfmc_mf6_vertical(const mfmc_mf6_const *c, const mfmc_params *p,
                       const mfmc_mf6_point *pt, double fx, double fy, double *rho,
                       double *rl, double *cz);
 
 /* VT-8 ... VT-12: the MF 6.2 load at loaded radius r; *rhoz gets VT-11's rho_z. */
-double mfmc_mf6_fz62(const mfmc_mf6_const *c, const mfmc_params *p,
+MFMC_MF6_FN double mfmc_mf6_fz62(const mfmc_mf6_const *c, const mfmc_params *p,
                      const mfmc_mf6_point *pt, double fx, double fy, double r, double *rhoz);
 
 /* §9.1 contact patch 2a, 2b and §9.2 carcass stiffnesses and relaxation lengths. */
-void mfmc_mf6_patch(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
+MFMC_MF6_FN void mfmc_mf6_patch(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
                     double *two_a, double *two_b);
-void mfmc_mf6_relax(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
+MFMC_MF6_FN void mfmc_mf6_relax(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
                     double kxk, double kya, double *cx, double *cy, double *sigmax,
                     double *sigmay);
 

@@ -14,32 +14,27 @@
 #define MF6_EPS 1e-6          /* epsilon of every guarded division (§0, D-4) */
 #define MF6_2_PI (2.0 / MFMC_PI)
 
-static double sgn(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
-static double sgnp(double x) { return x < 0.0 ? -1.0 : 1.0; } /* sgn+, sgn+(0) = +1 */
-
-/* cos(atan(x)) = 1/sqrt(1 + x^2): one square root instead of two transcendental calls. */
-static double cos_atan(double x) { return 1.0 / sqrt(1.0 + x * x); }
 
 /* MFsin and MFcos of §0.  With E = 0 the curvature term E (Bx - atan(Bx)) is exactly 0
  * for finite Bx, so its atan is skipped. */
-static double mf_arg(double b, double c, double e, double x)
+MFMC_MF6_LOCAL double mf_arg(double b, double c, double e, double x)
 {
     double bx = b * x;
     return c * atan(e != 0.0 ? bx - e * (bx - atan(bx)) : bx);
 }
 
-static double mf_sin(double b, double c, double d, double e, double x)
+MFMC_MF6_LOCAL double mf_sin(double b, double c, double d, double e, double x)
 {
     return d * sin(mf_arg(b, c, e, x));
 }
 
-static double mf_cos(double b, double c, double e, double x)
+MFMC_MF6_LOCAL double mf_cos(double b, double c, double e, double x)
 {
     return cos(mf_arg(b, c, e, x));
 }
 
 /* FY0-3: Kyg0, the camber stiffness (gamma independent). */
-static double kyg0_of(const mfmc_mf6_const *c, const mfmc_params *p,
+MFMC_MF6_LOCAL double kyg0_of(const mfmc_mf6_const *c, const mfmc_params *p,
                       const mfmc_mf6_point *pt)
 {
     const double fz = pt->fz, dfz = pt->dfz;
@@ -52,27 +47,27 @@ static double kyg0_of(const mfmc_mf6_const *c, const mfmc_params *p,
     return fz * (p->PKY6 + p->PKY7 * dfz) * (1.0 + p->PPY5 * pt->dpi) * p->LKYC;
 }
 
-void mfmc_mf6_turnslip(const mfmc_mf6_const *c, const mfmc_params *p, mfmc_mf6_point *pt)
+MFMC_MF6_FN void mfmc_mf6_turnslip(const mfmc_mf6_const *c, const mfmc_params *p, mfmc_mf6_point *pt)
 {
     const double r0 = p->UNLOADED_RADIUS, dfz = pt->dfz, phi = pt->phi;
     const double r0phi = r0 * fabs(phi);
     double bxp, byp, kya0p, chyp, dhyp, ehyp, kyrp0, bhyp;
 
     /* TS-6, TS-7 */
-    bxp = p->PDXP1 * (1.0 + p->PDXP2 * dfz) * cos_atan(p->PDXP3 * pt->kappa);
-    pt->zeta1 = cos_atan(bxp * r0 * phi);
+    bxp = p->PDXP1 * (1.0 + p->PDXP2 * dfz) * mfmc_mf6_cos_atan(p->PDXP3 * pt->kappa);
+    pt->zeta1 = mfmc_mf6_cos_atan(bxp * r0 * phi);
     /* TS-8, TS-9 (processed alpha, not alpha*) */
-    byp = p->PDYP1 * (1.0 + p->PDYP2 * dfz) * cos_atan(p->PDYP3 * pt->tan_alpha);
-    pt->zeta2 = cos_atan(byp * (r0phi + p->PDYP4 * sqrt(r0phi)));
+    byp = p->PDYP1 * (1.0 + p->PDYP2 * dfz) * mfmc_mf6_cos_atan(p->PDYP3 * pt->tan_alpha);
+    pt->zeta2 = mfmc_mf6_cos_atan(byp * (r0phi + p->PDYP4 * sqrt(r0phi)));
     /* TS-10, TS-11 */
-    pt->zeta3 = cos_atan(p->PKYP1 * r0 * r0 * phi * phi);
+    pt->zeta3 = mfmc_mf6_cos_atan(p->PKYP1 * r0 * r0 * phi * phi);
     pt->zeta0 = 0.0;
     /* TS-12: Kya at gamma* = 0 */
     pt->kya0 = p->PKY1 * c->fz0s * (1.0 + p->PPY1 * pt->dpi) *
                sin(p->PKY4 * atan((pt->fz * c->inv_fz0s) /
                                   (p->PKY2 * (1.0 + p->PPY2 * pt->dpi)))) *
                pt->zeta3 * p->LKY;
-    kya0p = pt->kya0 + MF6_EPS * sgnp(pt->kya0);
+    kya0p = pt->kya0 + MF6_EPS * mfmc_mf6_sgnp(pt->kya0);
     /* TS-13, TS-14 */
     chyp = p->PHYP1;
     dhyp = (p->PHYP2 + p->PHYP3 * dfz) * pt->sgn_vx;
@@ -91,11 +86,11 @@ void mfmc_mf6_turnslip(const mfmc_mf6_const *c, const mfmc_params *p, mfmc_mf6_p
         pt->shyp = dhyp * sin(chyp * atan(x - ehyp * (x - atan(x)))) * pt->sgn_vx;
     }
     /* TS-16, TS-19 */
-    pt->zeta5 = cos_atan(p->QDTP1 * r0 * phi);
-    pt->zeta6 = cos_atan(p->QBRP1 * r0 * phi);
+    pt->zeta5 = mfmc_mf6_cos_atan(p->QDTP1 * r0 * phi);
+    pt->zeta6 = mfmc_mf6_cos_atan(p->QBRP1 * r0 * phi);
 }
 
-void mfmc_mf6_fx0(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
+MFMC_MF6_FN void mfmc_mf6_fx0(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
                   mfmc_mf6_fx0_out *o)
 {
     const double fz = pt->fz, dfz = pt->dfz, dpi = pt->dpi, g = pt->gamma;
@@ -110,7 +105,7 @@ void mfmc_mf6_fx0(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_
     o->dx = o->mux * fz * pt->zeta1;                                         /* FX0-3 */
     o->kxk = fz * (p->PKX1 + p->PKX2 * dfz) * exp(p->PKX3 * dfz) *
              (1.0 + p->PPX1 * dpi + p->PPX2 * dpi * dpi) * p->LKX;           /* FX0-4 */
-    o->bx = o->kxk / (o->cx * o->dx + MF6_EPS * sgnp(o->dx));                /* FX0-5 */
+    o->bx = o->kxk / (o->cx * o->dx + MF6_EPS * mfmc_mf6_sgnp(o->dx));                /* FX0-5 */
     o->shx = (p->PHX1 + p->PHX2 * dfz) * p->LHX;                             /* FX0-6 */
     o->svx = fz * (p->PVX1 + p->PVX2 * dfz) * p->LVX * p->LMUX * pt->zeta1;  /* FX0-7 */
     if (pt->low) {                                                           /* FX0-8 */
@@ -118,7 +113,7 @@ void mfmc_mf6_fx0(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_
         o->svx *= pt->ws;
     }
     kx = pt->kappa + o->shx;                                                 /* FX0-9 */
-    o->ex = (p->PEX1 + p->PEX2 * dfz + p->PEX3 * dfz * dfz) * (1.0 - p->PEX4 * sgn(kx)) *
+    o->ex = (p->PEX1 + p->PEX2 * dfz + p->PEX3 * dfz * dfz) * (1.0 - p->PEX4 * mfmc_mf6_sgn(kx)) *
             p->LEX;                                                          /* FX0-10 */
     if (pt->limits && o->ex > 1.0)
         o->ex = 1.0;
@@ -127,7 +122,7 @@ void mfmc_mf6_fx0(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_
         o->fx0 = -o->fx0;
 }
 
-void mfmc_mf6_fy0(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
+MFMC_MF6_FN void mfmc_mf6_fy0(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
                   double gs, mfmc_mf6_fy0_out *o)
 {
     const double fz = pt->fz, dfz = pt->dfz, dpi = pt->dpi;
@@ -139,7 +134,7 @@ void mfmc_mf6_fy0(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_
              sin(p->PKY4 * atan((fz * c->inv_fz0s) /
                                 ((p->PKY2 + p->PKY5 * gs2) * (1.0 + p->PPY2 * dpi)))) *
              pt->zeta3 * p->LKY;
-    kyap = o->kya + MF6_EPS * sgnp(o->kya);
+    kyap = o->kya + MF6_EPS * mfmc_mf6_sgnp(o->kya);
     /* FY0-2 */
     o->svyg = fz * (p->PVY3 + p->PVY4 * dfz) * gs * p->LKYC * p->LMUY * pt->zeta2;
     /* FY0-3 */
@@ -165,10 +160,10 @@ void mfmc_mf6_fy0(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_
              (1.0 - p->PDY3 * gs2) * p->LMUY;                                /* FY0-9 */
     o->dy = o->muy * fz * pt->zeta2;                                         /* FY0-10 */
     o->ey = (p->PEY1 + p->PEY2 * dfz) *
-            (1.0 + p->PEY5 * gs2 - (p->PEY3 + p->PEY4 * gs) * sgnp(ay)) * p->LEY; /* FY0-11 */
+            (1.0 + p->PEY5 * gs2 - (p->PEY3 + p->PEY4 * gs) * mfmc_mf6_sgnp(ay)) * p->LEY; /* FY0-11 */
     if (pt->limits && o->ey > 1.0)
         o->ey = 1.0;
-    o->by = o->kya / (o->cy * o->dy + MF6_EPS * sgnp(o->dy));                /* FY0-12 */
+    o->by = o->kya / (o->cy * o->dy + MF6_EPS * mfmc_mf6_sgnp(o->dy));                /* FY0-12 */
     o->fy0 = mf_sin(o->by, o->cy, o->dy, o->ey, ay) + o->svy;                /* FY0-13 */
     if (pt->star && pt->vx < 0.0)                                            /* FY0-14 */
         o->fy0 = -o->fy0;
@@ -176,7 +171,7 @@ void mfmc_mf6_fy0(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_
         o->muy = 0.0;
 }
 
-void mfmc_mf6_mz0(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
+MFMC_MF6_FN void mfmc_mf6_mz0(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
                   const mfmc_mf6_fy0_out *fy0, mfmc_mf6_mz0_out *o)
 {
     const double dfz = pt->dfz, dpi = pt->dpi, g = pt->gamma, gs = pt->gs;
@@ -184,11 +179,11 @@ void mfmc_mf6_mz0(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_
     double sht, shf, zeta8 = 1.0;
 
     sht = p->QHZ1 + p->QHZ2 * dfz + (p->QHZ3 + p->QHZ4 * dfz) * gs;           /* MZ0-2 */
-    o->kyap = fy0->kya + MF6_EPS * sgnp(fy0->kya);                           /* MZ0-3 */
+    o->kyap = fy0->kya + MF6_EPS * mfmc_mf6_sgnp(fy0->kya);                           /* MZ0-3 */
     shf = fy0->shy + fy0->svy / o->kyap;                                     /* MZ0-4 */
     o->ar = pt->as + shf;                                                    /* MZ0-5 */
     o->at = pt->as + sht;
-    /* MZ0-6 (gamma, not gamma*; no sgn(Vx): D-7) */
+    /* MZ0-6 (gamma, not gamma*; no mfmc_mf6_sgn(Vx): D-7) */
     o->dt = (p->QDZ1 + p->QDZ2 * dfz) * (1.0 - p->PPZ1 * dpi) *
             (1.0 + p->QDZ3 * g + p->QDZ4 * g * g) * fzm * c->r0_fz0s * p->LTR * pt->zeta5;
     /* MZ0-7 (D-6) */
@@ -221,7 +216,7 @@ void mfmc_mf6_mz0(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_
         }
         zeta8 = 1.0 + o->drp;                                                /* TS-22 */
     }
-    /* MZ0-10: "... + zeta8 - 1" left to right (Q-9: plain sgn(Vx), so Dr = zeta8 - 1 at
+    /* MZ0-10: "... + zeta8 - 1" left to right (Q-9: plain mfmc_mf6_sgn(Vx), so Dr = zeta8 - 1 at
      * Vx = 0) */
     o->dr = fzm * r0 *
                 ((p->QDZ6 + p->QDZ7 * dfz) * p->LRES * pt->zeta2 +
@@ -233,12 +228,12 @@ void mfmc_mf6_mz0(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_
     o->br = (p->QBZ9 * p->LKY / p->LMUY + p->QBZ10 * fy0->by * fy0->cy) * pt->zeta6;
 }
 
-double mfmc_mf6_gxa(const mfmc_params *p, const mfmc_mf6_point *pt)
+MFMC_MF6_FN double mfmc_mf6_gxa(const mfmc_params *p, const mfmc_mf6_point *pt)
 {
     double cxa = p->RCX1;                                                    /* FXC-1 */
     double exa = p->REX1 + p->REX2 * pt->dfz;                                /* FXC-2 */
     double shxa = p->RHX1;                                                   /* FXC-3 */
-    double bxa = (p->RBX1 + p->RBX3 * pt->gs * pt->gs) * cos_atan(p->RBX2 * pt->kappa) *
+    double bxa = (p->RBX1 + p->RBX3 * pt->gs * pt->gs) * mfmc_mf6_cos_atan(p->RBX2 * pt->kappa) *
                  p->LXAL;                                                    /* FXC-4 */
     double as = pt->as + shxa;                                               /* FXC-5 */
     if (pt->limits && exa > 1.0)
@@ -247,7 +242,7 @@ double mfmc_mf6_gxa(const mfmc_params *p, const mfmc_mf6_point *pt)
     return mf_cos(bxa, cxa, exa, as) / (shxa != 0.0 ? mf_cos(bxa, cxa, exa, shxa) : 1.0);
 }
 
-double mfmc_mf6_gyk(const mfmc_params *p, const mfmc_mf6_point *pt, double muy,
+MFMC_MF6_FN double mfmc_mf6_gyk(const mfmc_params *p, const mfmc_mf6_point *pt, double muy,
                     double *svyk)
 {
     const double dfz = pt->dfz, gs = pt->gs;
@@ -255,14 +250,14 @@ double mfmc_mf6_gyk(const mfmc_params *p, const mfmc_mf6_point *pt, double muy,
 
     /* FYC-1, FYC-2 (muy signed, FY0-15) */
     dvyk = muy * pt->fz * (p->RVY1 + p->RVY2 * dfz + p->RVY3 * gs) *
-           cos_atan(p->RVY4 * pt->as) * pt->zeta2;
+           mfmc_mf6_cos_atan(p->RVY4 * pt->as) * pt->zeta2;
     *svyk = dvyk != 0.0 ? dvyk * sin(p->RVY5 * atan(p->RVY6 * pt->kappa)) * p->LVYKA : 0.0;
     shyk = p->RHY1 + p->RHY2 * dfz;                                          /* FYC-3 */
     eyk = p->REY1 + p->REY2 * dfz;                                           /* FYC-4 */
     if (pt->limits && eyk > 1.0)
         eyk = 1.0;
     cyk = p->RCY1;                                                           /* FYC-5 */
-    byk = (p->RBY1 + p->RBY4 * gs * gs) * cos_atan(p->RBY2 * (pt->as - p->RBY3)) *
+    byk = (p->RBY1 + p->RBY4 * gs * gs) * mfmc_mf6_cos_atan(p->RBY2 * (pt->as - p->RBY3)) *
           p->LYKA;                                                           /* FYC-6 */
     ks = pt->kappa + shyk;                                                   /* FYC-7 */
     if (pt->low)                                                             /* FYC-10 */
@@ -271,7 +266,7 @@ double mfmc_mf6_gyk(const mfmc_params *p, const mfmc_mf6_point *pt, double muy,
     return mf_cos(byk, cyk, eyk, ks) / (shyk != 0.0 ? mf_cos(byk, cyk, eyk, shyk) : 1.0);
 }
 
-double mfmc_mf6_cr_arg(const mfmc_params *p, const mfmc_mf6_point *pt,
+MFMC_MF6_FN double mfmc_mf6_cr_arg(const mfmc_params *p, const mfmc_mf6_point *pt,
                        const mfmc_mf6_mz0_out *mz0, double gyk)
 {
     const double r0 = p->UNLOADED_RADIUS;
@@ -301,7 +296,7 @@ double mfmc_mf6_cr_arg(const mfmc_params *p, const mfmc_mf6_point *pt,
     return x;
 }
 
-double mfmc_mf6_cos_cr(double x, double u)
+MFMC_MF6_FN double mfmc_mf6_cos_cr(double x, double u)
 {
     /* TS-21: Re cos(zeta7 u) for zeta7 = (2/pi) acos(x) = a + i b:
      * cos(a u) cosh(b u) (the sin sinh part is imaginary). */

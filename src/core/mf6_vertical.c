@@ -7,7 +7,7 @@
 
 #include "internal.h"
 
-double mfmc_mf6_mx(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
+MFMC_MF6_FN double mfmc_mf6_mx(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
                    double fy)
 {
     const double g = pt->gamma, r0 = p->UNLOADED_RADIUS;
@@ -38,7 +38,7 @@ double mfmc_mf6_mx(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6
     }
 }
 
-double mfmc_mf6_my(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
+MFMC_MF6_FN double mfmc_mf6_my(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
                    double fx)
 {
     const double vx = pt->vx, r0 = p->UNLOADED_RADIUS, kin = pt->kappa_in;
@@ -90,7 +90,7 @@ typedef struct mf62_ctx {
     int cam;      /* the camber deflection of VT-9 is defined (den != 0) */
 } mf62_ctx;
 
-static void mf62_ctx_init(mf62_ctx *k, const mfmc_mf6_const *c, const mfmc_params *p,
+MFMC_MF6_LOCAL void mf62_ctx_init(mf62_ctx *k, const mfmc_mf6_const *c, const mfmc_params *p,
                           const mfmc_mf6_point *pt, double fx, double fy)
 {
     const double rom = pt->romega, g = pt->gamma;
@@ -110,7 +110,7 @@ static void mf62_ctx_init(mf62_ctx *k, const mfmc_mf6_const *c, const mfmc_param
     k->pf = 1.0 + p->PFZ1 * pt->dpi;
 }
 
-static double fz62_at(const mf62_ctx *k, double r, double *rhoz)
+MFMC_MF6_LOCAL double fz62_at(const mf62_ctx *k, double r, double *rhoz)
 {
     const mfmc_params *p = k->p;
     const double g = k->g, rom = k->rom;
@@ -144,7 +144,7 @@ static double fz62_at(const mf62_ctx *k, double r, double *rhoz)
     return ((k->base - fcy * fcy) * k->pf) * (k->c->qfz1 * x + p->Q_FZ2 * x * x) * p->FNOMIN;
 }
 
-double mfmc_mf6_fz62(const mfmc_mf6_const *c, const mfmc_params *p,
+MFMC_MF6_FN double mfmc_mf6_fz62(const mfmc_mf6_const *c, const mfmc_params *p,
                      const mfmc_mf6_point *pt, double fx, double fy, double r, double *rhoz)
 {
     mf62_ctx k;
@@ -155,7 +155,7 @@ double mfmc_mf6_fz62(const mfmc_mf6_const *c, const mfmc_params *p,
 /* Robust fallback for the MF 6.2 inverse when MFeval's secant has no usable answer (Q-17):
  * bisection of Fz62(r) = target on rho_fr in [0, Romega], where Fz62 grows with the
  * deflection.  Returns the loaded radius. */
-static double fz62_bisect(const mf62_ctx *k, double target, double *rhoz)
+MFMC_MF6_LOCAL double fz62_bisect(const mf62_ctx *k, double target, double *rhoz)
 {
     double lo = 0.0, hi = k->rom, rz;
     for (int i = 0; i < 200 && hi - lo > 1e-15 * k->rom; i++) {
@@ -170,7 +170,7 @@ static double fz62_bisect(const mf62_ctx *k, double target, double *rhoz)
     return k->rom - hi;
 }
 
-int mfmc_mf6_vertical(const mfmc_mf6_const *c, const mfmc_params *p,
+MFMC_MF6_FN int mfmc_mf6_vertical(const mfmc_mf6_const *c, const mfmc_params *p,
                       const mfmc_mf6_point *pt, double fx, double fy, double *rho,
                       double *rl, double *cz)
 {
@@ -254,7 +254,7 @@ int mfmc_mf6_vertical(const mfmc_mf6_const *c, const mfmc_params *p,
     }
 }
 
-void mfmc_mf6_patch(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
+MFMC_MF6_FN void mfmc_mf6_patch(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
                     double *two_a, double *two_b)
 {
     const double r0 = p->UNLOADED_RADIUS, w = p->WIDTH, czp = pt->czp;
@@ -278,7 +278,7 @@ void mfmc_mf6_patch(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf
     }
 }
 
-void mfmc_mf6_relax(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
+MFMC_MF6_FN void mfmc_mf6_relax(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
                     double kxk, double kya, double *cx, double *cy, double *sigmax,
                     double *sigmay)
 {

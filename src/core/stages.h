@@ -8,6 +8,22 @@
 
 #include "internal.h"
 
+/* ---- evaluate.c: how a call evaluates ------------------------------------------------- */
+
+/* Everything one evaluation needs to know about how to evaluate. */
+typedef struct mfmc_setup {
+    int model;     /* MFMC_MODEL_LEGACY / IMPROVED / STANDARD */
+    int use_mode;  /* 111 .. 222 */
+    double mirror; /* -1 when the tyre is mounted opposite to its TYRESIDE */
+} mfmc_setup;
+
+/* The setup of a call from its options, the property set's MC_MODEL and the defaults;
+ * MFMC_OK, or the error with the handle's message set. */
+int mfmc_eval_resolve(mfmc_tyre *t, const mfmc_options *opt, mfmc_setup *s);
+
+/* |gamma| must stay below 90 degrees: the wheel would lie flat on the road. */
+#define MFMC_GAMMA_MAX 1.5620696805349486 /* 89.5 degrees */
+
 /* ---- contact.c: flat-road contact routine ------------------------------------------ */
 
 /* Geometry of the contact for one wheel-centre height h and camber gamma. */

@@ -1,0 +1,45 @@
+/*
+ * standard.c -- one steady-state point of the standard model: the MF 5.2 / 6.x road
+ * contact as MFeval evaluates it (mf6.c, W axes), then the T-axis moments (6.20-6.23) and
+ * the transfer to C with the loaded radius (C.28-C.33).
+ *
+ * Shared by mfmc_eval_steady (evaluate.c) and the vectorised batch (mf6_batch.c compiles
+ * this file again, see mf6.h), so both give the same doubles.  The point is checked by
+ * the caller (mfmc_mf6_check); the result is neither mirrored nor sanitised (result.h).
+ */
+#include <string.h>
+
+#include "internal.h"
+#include "rotate.h"
+
+MFMC_MF6_FN int mfmc_standard_steady(const mfmc_mf6_const *c, const mfmc_params *p,
+                                     int family, const mfmc_mf_input *in, mfmc_result *r)
+{
+    const double s = sin(in->gamma), co = cos(in->gamma);
+    mfmc_wrench w, wc;
+    int st;
+
+    memset(r, 0, sizeof *r);
+    st = mfmc_mf6_eval_point(c, p, family, in, r);
+    r->model = MFMC_MODEL_STANDARD;
+    r->h = r->rl * co;
+    r->reo = p->UNLOADED_RADIUS;
+    mfmc_rotate_t_to_w(r->my, r->mz, -s, co, &r->myt, &r->mzt); /* W -> T: (6.22-6.23) inverse */
+    w.fx = r->fx;
+    w.fy = r->fy;
+    w.fz = r->fz;
+    w.mx = r->mx;
+    w.my = r->my;
+    w.mz = r->mz;
+    mfmc_rotate_w_to_c(&w, s, co, r->rl, &wc); /* the legacy transfer with Rl */
+    r->fxc = wc.fx;
+    r->fyc = wc.fy;
+    r->fzc = wc.fz;
+    r->mxc = wc.mx;
+    r->myc = wc.my;
+    r->mzc = wc.mz;
+    r->r_transfer = r->rl;
+    /* the rolling-resistance coefficient of the W-axis My (A.22 form) */
+    r->fr = (r->fz > 0.0 && r->rl > 0.0) ? -r->my / (r->fz * r->rl) : 0.0;
+    return st;
+}
