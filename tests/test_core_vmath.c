@@ -113,6 +113,9 @@ int main(int argc, char **argv)
     for (int i = 0; i < DUMP_N; i++) out[F_COS][i] = vm_cos(in_x[i]);
     for (int i = 0; i < DUMP_N; i++) vm_sincos(in_x[i], &out[F_SINCOS_S][i], &out[F_SINCOS_C][i]);
     for (int i = 0; i < DUMP_N; i++) out[F_TAN][i] = vm_tan(in_x[i]);
+    for (int i = 0; i < DUMP_N; i++) out[F_EXP][i] = vm_exp(in_x[i] * 0.01);
+    for (int i = 0; i < DUMP_N; i++) out[F_LOG][i] = vm_log(in_x[i]);
+    for (int i = 0; i < DUMP_N; i++) out[F_POW][i] = vm_pow(fabs(in_x[i]), in_y[i]);
     if (argc == 2) {
         FILE *fp = fopen(argv[1], "wb");
         if (!fp) return 2;
@@ -144,9 +147,6 @@ int main(int argc, char **argv)
 static double eval(int f, double x, double y)
 {
     double s = 0.0, c = 0.0;
-    (void)y;
-    (void)s;
-    (void)c;
     switch (f) {
     case F_ATAN: return vm_atan(x);
     case F_SIN: return vm_sin(x);
@@ -154,6 +154,9 @@ static double eval(int f, double x, double y)
     case F_SINCOS_S: vm_sincos(x, &s, &c); return s;
     case F_SINCOS_C: vm_sincos(x, &s, &c); return c;
     case F_TAN: return vm_tan(x);
+    case F_EXP: return vm_exp(x);
+    case F_LOG: return vm_log(x);
+    case F_POW: return vm_pow(x, y);
     default: return NAN;
     }
 }
@@ -162,12 +165,14 @@ static double eval(int f, double x, double y)
 
 static long double ref(int f, long double x, long double y)
 {
-    (void)y;
     switch (f) {
     case F_ATAN: return atanl(x);
     case F_SIN: case F_SINCOS_S: return sinl(x);
     case F_COS: case F_SINCOS_C: return cosl(x);
     case F_TAN: return tanl(x);
+    case F_EXP: return expl(x);
+    case F_LOG: return logl(x);
+    case F_POW: return powl(x, y);
     default: return NAN;
     }
 }
@@ -186,14 +191,14 @@ static double ulp_err(double got, long double r)
     return (double)(fabsl((long double)got - r) / ldexpl(1.0L, ex));
 }
 
-enum { LIN, LOG2, BITS, VALUE, NEAR_PIO2 };
+enum { LIN, LOG2, BITS, BITS_POS, VALUE, NEAR_PIO2 };
 
 typedef struct {
     const char *id;
     int f;
     int kind;        /* LIN: uniform in [lo, hi]; LOG2: |x| log-uniform in [lo, hi], both
                         signs when sym; BITS: uniformly random bit patterns (all finite
-                        doubles, every binade equally); VALUE: the single input lo;
+                        doubles, every binade equally); BITS_POS: their absolute value; VALUE: the single input lo;
                         NEAR_PIO2: the doubles nearest k pi/2 for random k, k pi/2 <= 2^20,
                         and their neighbours -- the hardest inputs of the reduction */
     double lo, hi;   /* x range */
@@ -206,13 +211,13 @@ typedef struct {
 
 #define N_DENSE 1000000L
 #define BOUNDED (-1.0)
-#define TRIG_ROWS(name, F)                                                                    \
-    {name " 1", F, LIN, -3.2, 3.2, 0, 0, 0, N_DENSE, 1.0, 0},                                 \
-    {name " 2", F, LIN, -100.0, 100.0, 0, 0, 0, N_DENSE, 1.0, 0},                             \
-    {name " 3", F, LOG2, 0x1p-30, 0x1p20, 0, 0, 1, N_DENSE, 1.0, 0},                          \
-    {name " 4", F, LIN, 0x1p19, 0x1p20, 0, 0, 0, N_DENSE, 1.0, 0},                            \
-    {name " 5", F, NEAR_PIO2, 0, 0, 0, 0, 0, N_DENSE, 1.0, 0},                               \
-    {name " 6", F, LOG2, 0x1p20, 0x1p1023, 0, 0, 1, N_DENSE, BOUNDED, 0},                     \
+#define TRIG_ROWS(name, F, N)                                                                  \
+    {name " 1", F, LIN, -3.2, 3.2, 0, 0, 0, N, 1.0, 0},                                 \
+    {name " 2", F, LIN, -100.0, 100.0, 0, 0, 0, N, 1.0, 0},                             \
+    {name " 3", F, LOG2, 0x1p-30, 0x1p20, 0, 0, 1, N, 1.0, 0},                          \
+    {name " 4", F, LIN, 0x1p19, 0x1p20, 0, 0, 0, N, 1.0, 0},                            \
+    {name " 5", F, NEAR_PIO2, 0, 0, 0, 0, 0, N, 1.0, 0},                               \
+    {name " 6", F, LOG2, 0x1p20, 0x1p1023, 0, 0, 1, N, BOUNDED, 0},                     \
     {name " s1", F, VALUE, NAN, 0, 0, 0, 0, 1, 0, NAN},                                       \
     {name " s2", F, VALUE, INFINITY, 0, 0, 0, 0, 1, 0, NAN},                                  \
     {name " s3", F, VALUE, -INFINITY, 0, 0, 0, 0, 1, 0, NAN}
@@ -232,23 +237,83 @@ static const row rows[] = {
     {"atan s7", F_ATAN, VALUE, 1.0, 0, 0, 0, 0, 1, 0, 0.78539816339744828},
     {"atan s8", F_ATAN, VALUE, -DBL_MAX, 0, 0, 0, 0, 1, 0, -1.5707963267948966},
     /* sin, cos, sincos, tan: accurate for |x| <= 2^20, bounded beyond */
-    TRIG_ROWS("sin", F_SIN),
+    TRIG_ROWS("sin", F_SIN, N_DENSE),
     {"sin s4", F_SIN, VALUE, -0.0, 0, 0, 0, 0, 1, 0, -0.0},
     {"sin s5", F_SIN, VALUE, 0.0, 0, 0, 0, 0, 1, 0, 0.0},
     {"sin s6", F_SIN, VALUE, -0x1p-1074, 0, 0, 0, 0, 1, 0, -0x1p-1074},
     {"sin s7", F_SIN, VALUE, DBL_MAX, 0, 0, 0, 0, 1, BOUNDED, 0},
-    TRIG_ROWS("cos", F_COS),
+    TRIG_ROWS("cos", F_COS, N_DENSE),
     {"cos s4", F_COS, VALUE, -0.0, 0, 0, 0, 0, 1, 0, 1.0},
     {"cos s5", F_COS, VALUE, 0x1p-1074, 0, 0, 0, 0, 1, 0, 1.0},
     {"cos s6", F_COS, VALUE, -DBL_MAX, 0, 0, 0, 0, 1, BOUNDED, 0},
-    TRIG_ROWS("sincos.s", F_SINCOS_S),
+    /* sincos shares its kernels with sin and cos: half the points per component */
+    TRIG_ROWS("sincos.s", F_SINCOS_S, N_DENSE / 2),
     {"sincos.s s4", F_SINCOS_S, VALUE, -0.0, 0, 0, 0, 0, 1, 0, -0.0},
-    TRIG_ROWS("sincos.c", F_SINCOS_C),
+    TRIG_ROWS("sincos.c", F_SINCOS_C, N_DENSE / 2),
     {"sincos.c s4", F_SINCOS_C, VALUE, -0.0, 0, 0, 0, 0, 1, 0, 1.0},
-    TRIG_ROWS("tan", F_TAN),
+    TRIG_ROWS("tan", F_TAN, N_DENSE),
     {"tan s4", F_TAN, VALUE, -0.0, 0, 0, 0, 0, 1, 0, -0.0},
     {"tan s5", F_TAN, VALUE, 0x1p-1060, 0, 0, 0, 0, 1, 0, 0x1p-1060},
     {"tan s6", F_TAN, VALUE, DBL_MAX, 0, 0, 0, 0, 1, BOUNDED, 0},
+    /* exp: the whole range; subnormal results measured in units of the subnormal spacing */
+    {"exp 1", F_EXP, LIN, -745.2, 709.8, 0, 0, 0, N_DENSE, 1.0, 0},
+    {"exp 2", F_EXP, LIN, -1.0, 1.0, 0, 0, 0, N_DENSE, 1.0, 0},
+    {"exp 3", F_EXP, LOG2, 0x1p-60, 1.0, 0, 0, 1, N_DENSE, 1.0, 0},
+    {"exp 4", F_EXP, LIN, -745.13, -708.4, 0, 0, 0, N_DENSE, 1.0, 0}, /* subnormal results */
+    {"exp s1", F_EXP, VALUE, NAN, 0, 0, 0, 0, 1, 0, NAN},
+    {"exp s2", F_EXP, VALUE, INFINITY, 0, 0, 0, 0, 1, 0, INFINITY},
+    {"exp s3", F_EXP, VALUE, -INFINITY, 0, 0, 0, 0, 1, 0, 0.0},
+    {"exp s4", F_EXP, VALUE, 0.0, 0, 0, 0, 0, 1, 0, 1.0},
+    {"exp s5", F_EXP, VALUE, -0.0, 0, 0, 0, 0, 1, 0, 1.0},
+    {"exp s6", F_EXP, VALUE, 709.79, 0, 0, 0, 0, 1, 0, INFINITY},
+    {"exp s7", F_EXP, VALUE, 1e300, 0, 0, 0, 0, 1, 0, INFINITY},
+    {"exp s8", F_EXP, VALUE, -745.14, 0, 0, 0, 0, 1, 0, 0.0},
+    {"exp s9", F_EXP, VALUE, -DBL_MAX, 0, 0, 0, 0, 1, 0, 0.0},
+    {"exp s10", F_EXP, VALUE, 0x1p-1074, 0, 0, 0, 0, 1, 0, 1.0},
+    {"exp s11", F_EXP, VALUE, -745.1, 0, 0, 0, 0, 1, 0, 0x1p-1074},
+    /* log: every positive double, subnormals included */
+    {"log 1", F_LOG, BITS_POS, 0, 0, 0, 0, 0, N_DENSE, 1.0, 0},
+    {"log 2", F_LOG, LIN, 0.5, 2.0, 0, 0, 0, N_DENSE, 1.0, 0},
+    {"log 3", F_LOG, LIN, 0.999, 1.001, 0, 0, 0, N_DENSE, 1.0, 0},
+    {"log 4", F_LOG, LOG2, 0x1p-1074, 0x1p-1022, 0, 0, 0, N_DENSE, 1.0, 0},
+    {"log 5", F_LOG, LOG2, 0x1p-60, 0x1p60, 0, 0, 0, N_DENSE, 1.0, 0},
+    {"log s1", F_LOG, VALUE, NAN, 0, 0, 0, 0, 1, 0, NAN},
+    {"log s2", F_LOG, VALUE, INFINITY, 0, 0, 0, 0, 1, 0, INFINITY},
+    {"log s3", F_LOG, VALUE, -INFINITY, 0, 0, 0, 0, 1, 0, NAN},
+    {"log s4", F_LOG, VALUE, 0.0, 0, 0, 0, 0, 1, 0, -INFINITY},
+    {"log s5", F_LOG, VALUE, -0.0, 0, 0, 0, 0, 1, 0, -INFINITY},
+    {"log s6", F_LOG, VALUE, -1.0, 0, 0, 0, 0, 1, 0, NAN},
+    {"log s7", F_LOG, VALUE, 1.0, 0, 0, 0, 0, 1, 0, 0.0},
+    {"log s8", F_LOG, VALUE, -0x1p-1074, 0, 0, 0, 0, 1, 0, NAN},
+    {"log s9", F_LOG, VALUE, 0x1p-1074, 0, 0, 0, 0, 1, 0, -744.44007192138122},
+    /* pow, x >= 0: ordinary exponents, then |y log x| up to exp's limits */
+    {"pow 1", F_POW, LIN, 0.0, 10.0, -10.0, 10.0, 0, N_DENSE, 1.0, 0},
+    {"pow 2", F_POW, LIN, 0.5, 2.0, -3.0, 3.0, 0, N_DENSE, 1.0, 0},
+    {"pow 3", F_POW, LIN, 0.0, 100.0, -150.0, 150.0, 0, N_DENSE, 3.0, 0},
+    {"pow 4", F_POW, LIN, 0.5, 2.0, -1000.0, 1000.0, 0, N_DENSE, 16.0, 0}, /* |y log x| <= 700 */
+    {"pow 5", F_POW, BITS_POS, 0, 0, -1.0, 1.0, 0, N_DENSE, 3.0, 0},
+    {"pow s1", F_POW, VALUE, 0.0, 0, 2.0, 0, 0, 1, 0, 0.0},
+    {"pow s2", F_POW, VALUE, 0.0, 0, -1.0, 0, 0, 1, 0, INFINITY},
+    {"pow s3", F_POW, VALUE, 0.0, 0, 0.0, 0, 0, 1, 0, 1.0},
+    {"pow s4", F_POW, VALUE, 2.0, 0, 0.0, 0, 0, 1, 0, 1.0},
+    {"pow s5", F_POW, VALUE, NAN, 0, 0.0, 0, 0, 1, 0, 1.0},
+    {"pow s6", F_POW, VALUE, 1.0, 0, NAN, 0, 0, 1, 0, 1.0},
+    {"pow s7", F_POW, VALUE, 1.0, 0, INFINITY, 0, 0, 1, 0, 1.0},
+    {"pow s8", F_POW, VALUE, 2.0, 0, INFINITY, 0, 0, 1, 0, INFINITY},
+    {"pow s9", F_POW, VALUE, 0.5, 0, INFINITY, 0, 0, 1, 0, 0.0},
+    {"pow s10", F_POW, VALUE, 2.0, 0, -INFINITY, 0, 0, 1, 0, 0.0},
+    {"pow s11", F_POW, VALUE, 0.5, 0, -INFINITY, 0, 0, 1, 0, INFINITY},
+    {"pow s12", F_POW, VALUE, INFINITY, 0, 2.0, 0, 0, 1, 0, INFINITY},
+    {"pow s13", F_POW, VALUE, INFINITY, 0, -2.0, 0, 0, 1, 0, 0.0},
+    {"pow s14", F_POW, VALUE, -1.0, 0, 0.5, 0, 0, 1, 0, NAN},
+    {"pow s15", F_POW, VALUE, 2.0, 0, 1024.0, 0, 0, 1, 0, INFINITY},
+    {"pow s16", F_POW, VALUE, 2.0, 0, -1075.0, 0, 0, 1, 0, 0.0},
+    {"pow s17", F_POW, VALUE, 2.0, 0, NAN, 0, 0, 1, 0, NAN},
+    {"pow s18", F_POW, VALUE, NAN, 0, 2.0, 0, 0, 1, 0, NAN},
+    {"pow s19", F_POW, VALUE, 4.0, 0, 0.5, 0, 0, 1, 0, 2.0},
+    {"pow s20", F_POW, VALUE, 10.0, 0, 3.0, 0, 0, 1, 0, 1000.0},
+    {"pow s21", F_POW, VALUE, 1e-300, 0, 1e300, 0, 0, 1, 0, 0.0},
+    {"pow s22", F_POW, VALUE, 0x1.0000000000001p0, 0, 1e300, 0, 0, 1, 0, INFINITY},
 };
 
 static long sample_index;
@@ -262,10 +327,11 @@ static double sample(const row *r)
         double v = exp2(l0 + (l1 - l0) * rng_unit());
         return (r->sym && (rng() & 1)) ? -v : v;
     }
-    case BITS: {
+    case BITS:
+    case BITS_POS: {
         double v;
         do v = as_double(rng()); while (!isfinite(v));
-        return v;
+        return r->kind == BITS_POS ? fabs(v) : v;
     }
     case NEAR_PIO2: {
         /* k pi/2 in long double is within 2^-64 relative of the truth: rounding it to
@@ -349,6 +415,9 @@ static void test_sincos(void **state)
     run_function(F_SINCOS_C);
 }
 static void test_tan(void **state) { (void)state; run_function(F_TAN); }
+static void test_exp(void **state) { (void)state; run_function(F_EXP); }
+static void test_log(void **state) { (void)state; run_function(F_LOG); }
+static void test_pow(void **state) { (void)state; run_function(F_POW); }
 
 int main(void)
 {
@@ -362,6 +431,9 @@ int main(void)
         cmocka_unit_test(test_cos),
         cmocka_unit_test(test_sincos),
         cmocka_unit_test(test_tan),
+        cmocka_unit_test(test_exp),
+        cmocka_unit_test(test_log),
+        cmocka_unit_test(test_pow),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -23,6 +23,10 @@
  *   vm_cos     0.79 ulp  |x| <= 2^20 (idem)
  *   vm_sincos  the same bits as vm_sin and vm_cos
  *   vm_tan     0.92 ulp  |x| <= 2^20; finite beyond
+ *   vm_exp     0.76 ulp  whole range (subnormal results in units of 2^-1074)
+ *   vm_log     0.54 ulp  whole range, subnormals included
+ *   vm_pow     0.61 ulp  |y log x| <~ 25;  1.7 ulp |y log x| <~ 460;  10.5 ulp |y log x| <= 709
+ *              (the error of the exponent, ~|y log x| 2^-60 absolute, is amplified by exp)
  *
  * Every coefficient and split constant was derived by tools/vmath_coeffs/vmath_coeffs.c,
  * which prints the #defines below.
@@ -30,6 +34,7 @@
 #ifndef MFMC_VMATH_H
 #define MFMC_VMATH_H
 
+#include <math.h> /* NAN and HUGE_VAL only: no function of libm is called */
 #include <stdint.h>
 #include <string.h>
 
@@ -82,6 +87,33 @@
 #define VM_COS4 2.0876755050876643e-09
 #define VM_COS5 -1.1470364892586795e-11
 #define VM_COS6 4.7410836665500229e-14
+
+/* ln 2: a 42-bit head (k*L1 exact for |k| < 2^11) + a double tail */
+#define VM_LN2_1 0.69314718055989033 /* 0x1.62e42fefa38p-1 */
+#define VM_LN2_2 5.4979230187083712e-14 /* 0x1.ef35793c7673p-45 */
+#define VM_LN2 0.69314718055994529 /* 0x1.62e42fefa39efp-1 */
+#define VM_INVLN2 1.4426950408889634 /* 0x1.71547652b82fep+0 */
+/* EXP: degree 10 on [-0.346635, 0.346635]; relative error of the function 5.314e-20 (exact coefficients), 7.140e-19 (rounded to double) */
+#define VM_EXP0 0.5
+#define VM_EXP1 0.16666666666666682
+#define VM_EXP2 0.041666666666666095
+#define VM_EXP3 0.0083333333333170251
+#define VM_EXP4 0.0013888888889115767
+#define VM_EXP5 0.00019841269896408927
+#define VM_EXP6 2.4801586926457975e-05
+#define VM_EXP7 2.7557234836269987e-06
+#define VM_EXP8 2.7557581931648979e-07
+#define VM_EXP9 2.5112045958405085e-08
+#define VM_EXP10 2.0826618364035583e-09
+/* LOG: degree 7 on [0, 0.0294426]; relative error of the function 8.134e-21 (exact coefficients), 2.860e-19 (rounded to double) */
+#define VM_LOG0 0.66666666666666663
+#define VM_LOG1 0.40000000000006231
+#define VM_LOG2 0.2857142856909039
+#define VM_LOG3 0.22222222646182696
+#define VM_LOG4 0.18181775710241302
+#define VM_LOG5 0.1538708896804972
+#define VM_LOG6 0.13250155210897357
+#define VM_LOG7 0.13251018138732681
 
 /* ---- helpers ------------------------------------------------------------------------------ */
 
@@ -332,6 +364,143 @@ static inline double vm_tan(double x)
     double r = t + corr;
     r = odd ? -r : r;
     return vm_finite_(x) ? (vm_fabs_(x) < 0x1p-27 ? x : r) : x - x;
+}
+
+/* ---- exp ---------------------------------------------------------------------------------- */
+
+/*
+ * exp(x + xl), |xl| << |x| (xl = 0 for vm_exp; pow's low part of y log x).
+ * x = k ln2 + r, |r| <= ln2/2: k by the rounding trick, r = (x - k L1) + (xl - k L2) with
+ * a 42-bit L1 (k L1 and the subtraction exact) kept as rh + rl.  exp(r) = 1 + r + r^2 E(r)
+ * (minimax), with 1 + rh added error-free, so the sum is rounded once.  2^k is applied as
+ * two factors 2^k1 2^k2 built from exponent bits, so that every k from -1076 to 1024 is
+ * representable; the first product is exact and the second rounds once, also into the
+ * subnormal range (there the already-rounded significand is rounded again: up to ~1 ulp
+ * of the subnormal spacing).  x is clamped to [-746, 710] first (NaN passes), which
+ * still overflows to +Inf or underflows to 0 where exp does.
+ */
+static inline double vm_exp_dd_(double x, double xl)
+{
+    double xc = x > 710.0 ? 710.0 : x;
+    xc = xc < -746.0 ? -746.0 : xc;
+    double kb = xc*VM_INVLN2 + VM_ROUND_;
+    double k = kb - VM_ROUND_;
+    double hi = xc - k*VM_LN2_1;
+    double lo = xl - k*VM_LN2_2;
+    double rl;
+    double rh = vm_two_sum_(hi, lo, &rl);
+    double p = VM_EXP10;
+    p = p*rh + VM_EXP9;
+    p = p*rh + VM_EXP8;
+    p = p*rh + VM_EXP7;
+    p = p*rh + VM_EXP6;
+    p = p*rh + VM_EXP5;
+    p = p*rh + VM_EXP4;
+    p = p*rh + VM_EXP3;
+    p = p*rh + VM_EXP2;
+    p = p*rh + VM_EXP1;
+    p = p*rh + VM_EXP0;
+    double tail = (rl + rl*rh) + rh*rh*p; /* rl exp(rh) ~ rl (1 + rh) */
+    double a = 1.0 + rh;
+    double ea = (1.0 - a) + rh; /* exact: |rh| < 1 */
+    double y = a + (ea + tail);
+    /* k + 2048 from the significand bits of kb (wraps harmlessly for NaN) */
+    uint64_t kk = vm_bits_(kb) - vm_bits_(VM_ROUND_) + 2048u;
+    uint64_t e1 = (kk >> 1) - 1u;        /* biased exponent of 2^k1, k1 = floor(k/2) */
+    uint64_t e2 = kk - (kk >> 1) - 1u;   /* biased exponent of 2^k2, k2 = k - k1 */
+    return (y*vm_double_(e1 << 52))*vm_double_(e2 << 52);
+}
+
+/* exp: < 1 ulp for normal results; exp(x) overflows to +Inf for x > 709.78, is 0 below
+ * -745.13, and subnormal results are within ~1 ulp of their spacing.  NaN -> NaN. */
+static inline double vm_exp(double x) { return vm_exp_dd_(x, 0.0); }
+
+/* ---- log ---------------------------------------------------------------------------------- */
+
+/*
+ * log x = hi + lo for positive finite x (other inputs: garbage, see vm_log).
+ * x = 2^k m, m in [sqrt(1/2), sqrt 2), taken from the bits (subnormals scaled by 2^54
+ * first).  log m = 2 atanh(s) = 2s + s^3 L(s^2), s = f/(2 + f), f = m - 1 (exact); s is
+ * carried as s + sl, its division corrected with Dekker's product, because the error of
+ * a plain quotient would go straight into the result.  k L1 + 2s is summed error-free.
+ */
+#define VM_SQRTHALF_BITS_ 0x3fe6a09e667f3bcdu
+static inline double vm_log_dd_(double x, double *lo)
+{
+    int sub = x < 0x1p-1022;
+    double xs = sub ? x*0x1p54 : x;
+    uint64_t u = vm_bits_(xs) - VM_SQRTHALF_BITS_ + ((uint64_t)1023 << 52);
+    uint64_t kb = u >> 52; /* k + 1023 */
+    double m = vm_double_((u & 0x000fffffffffffffu) + VM_SQRTHALF_BITS_);
+    /* k as a double without an integer conversion (AVX2 has none for 64-bit integers) */
+    double k = vm_double_(0x4330000000000000u | kb) - (0x1p52 + 1023.0);
+    k = sub ? k - 54.0 : k;
+    double f = m - 1.0;
+    double d = 2.0 + f;
+    double dl = (2.0 - d) + f; /* exact: |f| < 2 */
+    double s = f/d;
+    double pl;
+    double ph = vm_two_prod_(s, d, &pl);
+    double sl = (((f - ph) - pl) - s*dl)/d;
+    double z = s*s;
+    double p = VM_LOG7;
+    p = p*z + VM_LOG6;
+    p = p*z + VM_LOG5;
+    p = p*z + VM_LOG4;
+    p = p*z + VM_LOG3;
+    p = p*z + VM_LOG2;
+    p = p*z + VM_LOG1;
+    p = p*z + VM_LOG0;
+    double e;
+    double hs = vm_two_sum_(k*VM_LN2_1, 2.0*s, &e);
+    /* sl enters through the derivative of 2 atanh(s), 2/(1 - s^2): taking it as 2 sl alone
+     * would leave 2 sl s^2 ~ 2^-57 relative, harmless for log but not for pow */
+    double t = e + (k*VM_LN2_2 + (2.0*sl*(1.0 + z) + s*z*p));
+    double h = hs + t;
+    *lo = t - (h - hs);
+    return h;
+}
+
+/* log: < 1 ulp on the whole range, subnormals included.  log(+-0) = -Inf, log(x < 0) = NaN,
+ * log(+Inf) = +Inf, log(NaN) = NaN, log(1) = +0. */
+static inline double vm_log(double x)
+{
+    double lo;
+    double h = vm_log_dd_(x, &lo);
+    double r = x == 0.0 ? -HUGE_VAL : h;
+    r = x < 0.0 ? (double)NAN : r;
+    r = x == HUGE_VAL ? HUGE_VAL : r;
+    return x != x ? x : r;
+}
+
+/* ---- pow ---------------------------------------------------------------------------------- */
+
+/*
+ * pow(x, y) = exp(y log x) for x >= 0, with log x as a double-double and y log x formed
+ * by Dekker's product, so the error grows only with |y log x| (the absolute error of the
+ * exponent is ~|y log x| 2^-60).  Measured bound: see the test's table and the summary at
+ * the top of this file.  Special values as C99 for x >= 0: pow(x, +-0) = 1 (even for NaN
+ * x), pow(1, y) = 1 (even for NaN y), pow(0, y > 0) = +0, pow(0, y < 0) = +Inf,
+ * pow(+Inf, y) = +Inf / +0, pow(x, +-Inf) = +Inf / +0 by |x| against 1; x < 0 gives NaN
+ * (outside the domain: mfmc never raises a negative number to a power).
+ */
+static inline double vm_pow(double x, double y)
+{
+    double ll;
+    double lh = vm_log_dd_(x, &ll);
+    double zl;
+    double zh = vm_two_prod_(y, lh, &zl);
+    zl = zl + y*ll;
+    /* x = 0, Inf, NaN or < 0, y = +-Inf or NaN, or |y log x| beyond exp's range: the plain
+     * product with log's special values (0*Inf cases are replaced below) */
+    int plain = !(vm_fabs_(zh) < 1000.0) || !(x > 0.0) || x == HUGE_VAL;
+    double lx = x == 0.0 ? -HUGE_VAL : lh;
+    lx = x < 0.0 ? (double)NAN : lx;
+    lx = x == HUGE_VAL ? HUGE_VAL : lx;
+    lx = x != x ? x : lx;
+    double zp = y*lx;
+    double r = vm_exp_dd_(plain ? zp : zh, plain ? 0.0 : zl);
+    return (y == 0.0 || x == 1.0) ? 1.0 : r;
 }
 
 #endif
