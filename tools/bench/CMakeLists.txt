@@ -14,3 +14,10 @@ target_compile_definitions(mfmc_bench PRIVATE
 if(EXISTS ${PROJECT_SOURCE_DIR}/include/mfmc/sti.h)
   target_compile_definitions(mfmc_bench PRIVATE MFMC_BENCH_HAVE_STI=1)
 endif()
+# tools/bench/vmath_bench: src/core/vmath.h against libm, scalar and vectorised loops
+add_executable(vmath_bench ${CMAKE_CURRENT_SOURCE_DIR}/vmath_bench.c)
+target_include_directories(vmath_bench PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
+target_link_libraries(vmath_bench PRIVATE mfmc_warnings m)
+if(CMAKE_C_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  target_compile_options(vmath_bench PRIVATE -O3 -march=x86-64-v3 -fno-trapping-math)
+endif()
