@@ -2,7 +2,7 @@
  * batch.c -- structure-of-arrays evaluation of many points (mfmc/batch.h).
  *
  * Results are bit-identical to the scalar calls.  The standard model of an MF 5.2 / 6.1
- * tyre at steady state (without turn slip) runs vectorised, a block of points at a time,
+ * tyre at steady state (use modes 111 and 121) runs vectorised, a block of points at a time,
  * through mf6_batch.c, which compiles the scalar path's own source as one inlined loop body
  * (mf6.h explains how, vmath.h supplies transcendental functions that vectorise and round
  * like their scalar selves).  Every other case, and every point the kernel hands back (an
@@ -125,9 +125,12 @@ static int steady_vectorised(mfmc_tyre *t, const mfmc_options *opt, mfmc_setup *
 {
     if (t->family != MFMC_FAMILY_MF52 && t->family != MFMC_FAMILY_MF61)
         return 0;
+    if (!mfmc_mf6_steady_block_available())
+        return 0;
     if (mfmc_eval_resolve(t, opt, s) != MFMC_OK)
         return 0; /* every point fails in the scalar call, with its message */
-    return s->model == MFMC_MODEL_STANDARD && s->use_mode % 10 == 1;
+    /* use modes 111 and 121: with the input limits and without turn slip */
+    return s->model == MFMC_MODEL_STANDARD && s->use_mode / 100 == 1 && s->use_mode % 10 == 1;
 }
 
 /* The checks of mfmc_eval_steady that depend on the point (evaluate.c, begin). */
@@ -160,10 +163,22 @@ static void steady_block(mfmc_tyre *t, const mfmc_options *opt, const mfmc_setup
         b.phit[j] = opt_at(in->phit, i);
         b.pressure[j] = opt_at(in->pressure, i);
         b.omega[j] = opt_at(in->omega, i);
+        b.has_omega[j] = has_omega;
         ok[j] = steady_point_ok(&b, j, has_omega);
     }
-    mfmc_mf6_steady_block(&t->mf6, &t->p, t->family, s->use_mode, s->mirror, has_omega, m,
-                          &b, &o);
+    /* the kernel always runs a whole block: the lanes past the end repeat the last point */
+    for (size_t j = m; j < MFMC_MF6_BLOCK; j++) {
+        b.fz[j] = b.fz[m - 1];
+        b.kappa[j] = b.kappa[m - 1];
+        b.alpha[j] = b.alpha[m - 1];
+        b.gamma[j] = b.gamma[m - 1];
+        b.vx[j] = b.vx[m - 1];
+        b.phit[j] = b.phit[m - 1];
+        b.pressure[j] = b.pressure[m - 1];
+        b.omega[j] = b.omega[m - 1];
+        b.has_omega[j] = has_omega;
+    }
+    mfmc_mf6_steady_block(&t->mf6, &t->p, t->family, s->use_mode, s->mirror, &b, &o);
     for (size_t j = 0; j < m; j++) {
         size_t i = i0 + j;
         int st;

@@ -65,7 +65,7 @@ MFMC_MF6_FN int mfmc_mf6_prepare(mfmc_mf6_const *c, const mfmc_params *p, char *
     c->r0_v0 = p->UNLOADED_RADIUS / p->LONGVL;
     c->r0_fz0s = p->UNLOADED_RADIUS / c->fz0s;
     c->rtw = (1.075 - 0.5 * p->ASPECT_RATIO) * p->WIDTH;
-    c->sin_cdrp = sin(0.5 * MFMC_PI * p->QDRP1);
+    c->sin_cdrp = vm_sin(0.5 * MFMC_PI * p->QDRP1);
     c->mx_noload = !(p->FZMIN > 0.0);
     /* CP-3: MF 5.2 empirical defaults of Q_A1, Q_A2 when the file sets neither. */
     c->qa1 = p->Q_A1;
@@ -107,7 +107,7 @@ MFMC_MF6_FN double mfmc_mf6_re_defl(const mfmc_params *p, const mfmc_mf6_point *
 {
     double f = pt->fz_u / p->FNOMIN;
     /* RE-3: the part that does not depend on omega */
-    return (p->FNOMIN / pt->czp) * (p->DREFF * atan(p->BREFF * f) + p->FREFF * f);
+    return (p->FNOMIN / pt->czp) * (p->DREFF * vm_atan(p->BREFF * f) + p->FREFF * f);
 }
 
 MFMC_MF6_FN void mfmc_mf6_point_init(const mfmc_mf6_const *c, const mfmc_params *p, int family,
@@ -145,17 +145,17 @@ MFMC_MF6_FN void mfmc_mf6_point_init(const mfmc_mf6_const *c, const mfmc_params 
 
     if (pt->limits) {
         double s;
-        pt->phit = in->phit * cos(in->alpha);           /* IN-4 (raw alpha) */
+        pt->phit = in->phit * vm_cos(in->alpha);           /* IN-4 (raw alpha) */
         pt->low = fabs(vx) <= vxlow;                      /* IN-5 */
         if (pt->low) {                                    /* IN-6 */
-            pt->ws = 1.0 - 0.5 * (1.0 + cos(MFMC_PI * vx / vxlow));
+            pt->ws = 1.0 - 0.5 * (1.0 + vm_cos(MFMC_PI * vx / vxlow));
             pt->wl = fabs(vx / vxlow);
             pt->kappa_out = in->kappa * pt->wl;
             pt->phit *= pt->wl;
         }
         if (vx < 0.0)                                     /* IN-7 */
             pt->phit = -pt->phit;
-        s = fabs(vx) + fabs(tan(in->alpha) * vx);         /* IN-8 */
+        s = fabs(vx) + fabs(vm_tan(in->alpha) * vx);         /* IN-8 */
         if (s < vxlow)
             pt->alpha = in->alpha * s / vxlow;
         if (pt->low)                                      /* IN-9 */
@@ -200,6 +200,9 @@ MFMC_MF6_FN void mfmc_mf6_point_init(const mfmc_mf6_const *c, const mfmc_params 
             /* The vectorised batch runs a fixed number of passes, each lane keeping its
              * values once converged (the same doubles as the early exit), and hands a
              * point that has not converged by then back to this scalar loop. */
+#if MFMC_MF6_VECTOR && defined(__GNUC__)
+#pragma GCC unroll 8 /* a straight-line body for the vectoriser */
+#endif
             for (int it = 0; it < (MFMC_MF6_VECTOR ? MFMC_MF6_RE4_LANE_PASSES : 200); it++) {
                 const int go = fabs(re_old - re) > 1e-9;
                 double om, rom;
@@ -221,10 +224,10 @@ MFMC_MF6_FN void mfmc_mf6_point_init(const mfmc_mf6_const *c, const mfmc_params 
     }
 
     /* BA-4: alpha*, gamma* */
-    pt->tan_alpha = tan(pt->alpha);
+    pt->tan_alpha = vm_tan(pt->alpha);
     if (pt->star) {
         pt->as = pt->tan_alpha * pt->sgn_vx;
-        pt->gs = sin(pt->gamma);
+        pt->gs = vm_sin(pt->gamma);
     } else {
         pt->as = pt->alpha;
         pt->gs = pt->gamma;
@@ -250,7 +253,7 @@ MFMC_MF6_FN void mfmc_mf6_point_init(const mfmc_mf6_const *c, const mfmc_params 
         double psidot = -pt->phit * vct;                                      /* TS-5 */
         pt->eps_gamma = p->PECP1 * (1.0 + p->PECP2 * pt->dfz);                /* TS-4 */
         pt->phi = (1.0 / vct) * (psidot - (1.0 - pt->eps_gamma) * pt->omega_ts *
-                                 sin(pt->gamma));
+                                 vm_sin(pt->gamma));
         mfmc_mf6_turnslip(c, p, pt);
     }
 }
@@ -296,15 +299,15 @@ MFMC_MF6_FN int mfmc_mf6_eval_point(const mfmc_mf6_const *c, const mfmc_params *
     /* §4.3 combined Mz */
     kyap = mz0.kyap;
     kk2 = (fx0.kxk / kyap) * (fx0.kxk / kyap) * pt.kappa * pt.kappa;
-    tar = tan(mz0.ar);
-    tat = tan(mz0.at);
-    areq = atan(sqrt(tar * tar + kk2)) * mfmc_mf6_sgn(mz0.ar);             /* MZC-1 */
-    ateq = atan(sqrt(tat * tat + kk2)) * mfmc_mf6_sgn(mz0.at);             /* MZC-2 */
+    tar = vm_tan(mz0.ar);
+    tat = vm_tan(mz0.at);
+    areq = vm_atan(sqrt(tar * tar + kk2)) * mfmc_mf6_sgn(mz0.ar);             /* MZC-1 */
+    ateq = vm_atan(sqrt(tat * tat + kk2)) * mfmc_mf6_sgn(mz0.at);             /* MZC-2 */
     s = p->UNLOADED_RADIUS * (p->SSZ1 + p->SSZ2 * (fy * c->inv_fz0) +
                               (p->SSZ3 + p->SSZ4 * pt.dfz) * pt.gamma) * p->LS; /* MZC-3 */
     if (pt.turnslip) {
         double x = mfmc_mf6_cr_arg(p, &pt, &mz0, gyk);             /* TS-20, TS-21 */
-        u = atan(mz0.br * areq);
+        u = vm_atan(mz0.br * areq);
         mzr = mz0.dr * mfmc_mf6_cos_cr(x, u);                      /* MZC-4 */
     } else {
         /* MZC-4 with Cr = 1: cos(atan(u)) = 1/sqrt(1 + u^2) */
@@ -314,7 +317,7 @@ MFMC_MF6_FN int mfmc_mf6_eval_point(const mfmc_mf6_const *c, const mfmc_params *
     {
         /* MZC-6: t = Dt MFcos(Bt, Ct, Et; alpha_t,eq) cos(alpha') LFZO */
         double bx = mz0.bt * ateq;
-        t = mz0.dt * cos(mz0.ct * atan(bx - mz0.et * (bx - atan(bx)))) * pt.ca * p->LFZO;
+        t = mz0.dt * vm_cos(mz0.ct * vm_atan(bx - mz0.et * (bx - vm_atan(bx)))) * pt.ca * p->LFZO;
     }
     if (pt.low) {                                                 /* MZC-7 */
         t *= pt.ws;

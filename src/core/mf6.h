@@ -15,6 +15,7 @@
 #include <math.h>
 
 #include "mfmc/mfmc.h"
+#include "vmath.h"
 
 /*
  * How the stage functions are compiled.  In libmfmc they are ordinary external functions
@@ -154,6 +155,7 @@ typedef struct mfmc_mf6_block_in {
     double fz[MFMC_MF6_BLOCK], kappa[MFMC_MF6_BLOCK], alpha[MFMC_MF6_BLOCK];
     double gamma[MFMC_MF6_BLOCK], vx[MFMC_MF6_BLOCK], phit[MFMC_MF6_BLOCK];
     double pressure[MFMC_MF6_BLOCK], omega[MFMC_MF6_BLOCK];
+    int has_omega[MFMC_MF6_BLOCK]; /* per lane, so that it selects per lane */
 } mfmc_mf6_block_in;
 
 /* A block's results: the doubles of mfmc_result as arrays, in mfmc_result's order, then
@@ -178,13 +180,17 @@ typedef struct mfmc_mf6_block_out {
     int flags[MFMC_MF6_BLOCK], status[MFMC_MF6_BLOCK], sanitised[MFMC_MF6_BLOCK];
 } mfmc_mf6_block_out;
 
-/* Evaluate m <= MFMC_MF6_BLOCK checked points of an MF 5.2 or MF 6.1 tyre (family) in the
- * standard model, steady state, use mode without turn slip (units digit 1), mirror +-1 as
- * mfmc_eval_steady; has_omega as mfmc_mf_input.  A lane with MFMC_FLAG_UNCONVERGED or
- * sanitised set must be evaluated again by the scalar call. */
+/* Whether this build and CPU have the vectorised kernel (x86-64 with AVX2 or AVX-512). */
+int mfmc_mf6_steady_block_available(void);
+
+/* Evaluate a block of MFMC_MF6_BLOCK points of an MF 5.2 or MF 6.1 tyre (family) in the
+ * standard model, steady state, use mode 111 or 121 (input limits, no turn slip), mirror
+ * +-1 as mfmc_eval_steady; only when mfmc_mf6_steady_block_available().  A lane whose
+ * point failed the checks, or with MFMC_FLAG_UNCONVERGED or sanitised set, must be
+ * evaluated again by the scalar call. */
 void mfmc_mf6_steady_block(const mfmc_mf6_const *c, const mfmc_params *p, int family,
-                           int use_mode, double mirror, int has_omega, size_t m,
-                           const mfmc_mf6_block_in *in, mfmc_mf6_block_out *o);
+                           int use_mode, double mirror, const mfmc_mf6_block_in *in,
+                           mfmc_mf6_block_out *o);
 
 /* ---- stages (mf6.c, mf6_slip.c, mf6_vertical.c) ---------------------------------------- */
 

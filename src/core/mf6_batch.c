@@ -1,6 +1,6 @@
 /*
  * mf6_batch.c -- the vectorised steady-state kernel of the standard model (MF 5.2 and 6.1
- * without turn slip), run by mfmc_eval_steady_batch (batch.c) one block of points at a time.
+ * in use modes 111 and 121: input limits, no turn slip), run by mfmc_eval_steady_batch (batch.c) one block of points at a time.
  *
  * This translation unit compiles the very source of the scalar path once more -- mf6.c,
  * mf6_slip.c, mf6_vertical.c and standard.c, included below -- with every stage as an
@@ -34,7 +34,7 @@
 
 /* One lane: the body of mfmc_eval_steady for the standard model after its checks. */
 MFMC_MF6_LOCAL void lane(const mfmc_mf6_const *c, const mfmc_params *p, int family,
-                         int use_mode, double mirror, int has_omega,
+                         int use_mode, double mirror,
                          const mfmc_mf6_block_in *in, size_t j, mfmc_mf6_block_out *o)
 {
     mfmc_mf_input mi;
@@ -49,7 +49,7 @@ MFMC_MF6_LOCAL void lane(const mfmc_mf6_const *c, const mfmc_params *p, int fami
     mi.phit = in->phit[j] * mirror;
     mi.pressure = in->pressure[j];
     mi.omega = in->omega[j];
-    mi.has_omega = has_omega;
+    mi.has_omega = in->has_omega[j];
     mi.use_mode = use_mode;
     st = mfmc_standard_steady(c, p, family, &mi, &r);
     mfmc_result_mirror(&r, mirror);
@@ -62,58 +62,92 @@ MFMC_MF6_LOCAL void lane(const mfmc_mf6_const *c, const mfmc_params *p, int fami
     o->sanitised[j] = bad;
 }
 
+/* Always a whole block (a constant trip count: no remainder loops); batch.c fills the
+ * lanes past the last point with copies of it. */
 MFMC_MF6_LOCAL void block_loop(const mfmc_mf6_const *c, const mfmc_params *p, int family,
-                               int use_mode, double mirror, int has_omega, size_t m,
-                               const mfmc_mf6_block_in *in, mfmc_mf6_block_out *o)
+                               int use_mode, double mirror, const mfmc_mf6_block_in *in,
+                               mfmc_mf6_block_out *o)
 {
-#if defined(_OPENMP) || defined(__GNUC__)
+#if defined(__GNUC__)
 #pragma omp simd
 #endif
-    for (size_t j = 0; j < m; j++)
-        lane(c, p, family, use_mode, mirror, has_omega, in, j, o);
+    for (size_t j = 0; j < MFMC_MF6_BLOCK; j++)
+        lane(c, p, family, use_mode, mirror, in, j, o);
 }
 
-/* The block for one instruction set: local copies of the coefficients (loads from them
- * are known not to fault, so the compiler may hoist them out of the loop and if-convert
- * the branches that read them), and a loop per family, whose branches then fold away. */
-#define MFMC_MF6_DEFINE_BLOCK(name, attr)                                                  \
-    attr static void name(const mfmc_mf6_const *c, const mfmc_params *p, int family,       \
-                          int use_mode, double mirror, int has_omega, size_t m,            \
-                          const mfmc_mf6_block_in *in, mfmc_mf6_block_out *o)              \
-    {                                                                                      \
-        const mfmc_params lp = *p;                                                         \
-        const mfmc_mf6_const lc = *c;                                                      \
-        if (family == MFMC_FAMILY_MF52)                                                    \
-            block_loop(&lc, &lp, MFMC_FAMILY_MF52, use_mode, mirror, has_omega, m, in, o); \
-        else                                                                               \
-            block_loop(&lc, &lp, MFMC_FAMILY_MF61, use_mode, mirror, has_omega, m, in, o); \
+/*
+ * One loop per instruction set, family and use mode (constants in it, so that their
+ * branches fold away instead of becoming per-lane selects), each in a function of its own:
+ * gcc if-converts and vectorises one such loop per function, but gives up on a function
+ * holding several.  Local copies of the coefficients: loads from them are known not to
+ * fault, so the compiler may hoist them out of the loop and if-convert the branches that
+ * read them.  flatten inlines every call (vmath.h and result.h included) so that the body
+ * is one straight-line piece.
+ */
+#if defined(__GNUC__)
+#define MFMC_MF6_KERNEL_ATTR __attribute__((flatten, noinline))
+#else
+#define MFMC_MF6_KERNEL_ATTR
+#endif
+
+#define MFMC_MF6_DEFINE_KERNEL(name, isa, family, mode)                                 \
+    isa MFMC_MF6_KERNEL_ATTR static void name(const mfmc_mf6_const *c,                  \
+                                              const mfmc_params *p, double mirror,      \
+                                              const mfmc_mf6_block_in *in,              \
+                                              mfmc_mf6_block_out *o)                    \
+    {                                                                                   \
+        const mfmc_params lp = *p;                                                      \
+        const mfmc_mf6_const lc = *c;                                                   \
+        block_loop(&lc, &lp, family, mode, mirror, in, o);                              \
     }
 
-MFMC_MF6_DEFINE_BLOCK(block_baseline, )
+/* The four kernels of one instruction set, and the choice among them. */
+#define MFMC_MF6_DEFINE_ISA(suffix, isa)                                                \
+    MFMC_MF6_DEFINE_KERNEL(mf52_111_##suffix, isa, MFMC_FAMILY_MF52, 111)              \
+    MFMC_MF6_DEFINE_KERNEL(mf52_121_##suffix, isa, MFMC_FAMILY_MF52, 121)              \
+    MFMC_MF6_DEFINE_KERNEL(mf61_111_##suffix, isa, MFMC_FAMILY_MF61, 111)              \
+    MFMC_MF6_DEFINE_KERNEL(mf61_121_##suffix, isa, MFMC_FAMILY_MF61, 121)              \
+    static void block_##suffix(const mfmc_mf6_const *c, const mfmc_params *p,           \
+                               int family, int use_mode, double mirror,                 \
+                               const mfmc_mf6_block_in *in, mfmc_mf6_block_out *o)      \
+    {                                                                                   \
+        const int mf52 = family == MFMC_FAMILY_MF52;                                    \
+        if (use_mode == 111)                                                            \
+            (mf52 ? mf52_111_##suffix : mf61_111_##suffix)(c, p, mirror, in, o);        \
+        else                                                                            \
+            (mf52 ? mf52_121_##suffix : mf61_121_##suffix)(c, p, mirror, in, o);        \
+    }
 
-/* On x86-64 the kernel is also built for AVX2 and AVX-512 and chosen at run time (a plain
- * branch, not an ifunc: resolvers run before sanitizer runtimes and are unsafe there). */
+/* x86-64 with AVX2 or AVX-512 (chosen at run time by a plain branch, not an ifunc, whose
+ * resolver would run before a sanitizer's runtime).  Baseline x86-64 (SSE2) lacks the
+ * 64-bit integer compares the kernels need, so there, and on other targets, the batch
+ * uses the scalar call for every point. */
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define MFMC_MF6_MULTI_ISA 1
-MFMC_MF6_DEFINE_BLOCK(block_avx2, __attribute__((target("arch=x86-64-v3"))))
-MFMC_MF6_DEFINE_BLOCK(block_avx512, __attribute__((target("arch=x86-64-v4"))))
-#endif
+MFMC_MF6_DEFINE_ISA(avx2, __attribute__((target("arch=x86-64-v3"))))
+MFMC_MF6_DEFINE_ISA(avx512, __attribute__((target("arch=x86-64-v4"))))
+
+int mfmc_mf6_steady_block_available(void)
+{
+    return (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) ||
+           (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq"));
+}
 
 void mfmc_mf6_steady_block(const mfmc_mf6_const *c, const mfmc_params *p, int family,
-                           int use_mode, double mirror, int has_omega, size_t m,
-                           const mfmc_mf6_block_in *in, mfmc_mf6_block_out *o)
+                           int use_mode, double mirror, const mfmc_mf6_block_in *in,
+                           mfmc_mf6_block_out *o)
 {
-    if (m > MFMC_MF6_BLOCK)
-        m = MFMC_MF6_BLOCK;
-#ifdef MFMC_MF6_MULTI_ISA
-    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq")) {
-        block_avx512(c, p, family, use_mode, mirror, has_omega, m, in, o);
-        return;
-    }
-    if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
-        block_avx2(c, p, family, use_mode, mirror, has_omega, m, in, o);
-        return;
-    }
-#endif
-    block_baseline(c, p, family, use_mode, mirror, has_omega, m, in, o);
+    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq"))
+        block_avx512(c, p, family, use_mode, mirror, in, o);
+    else
+        block_avx2(c, p, family, use_mode, mirror, in, o);
 }
+#else
+int mfmc_mf6_steady_block_available(void) { return 0; }
+
+void mfmc_mf6_steady_block(const mfmc_mf6_const *c, const mfmc_params *p, int family,
+                           int use_mode, double mirror, const mfmc_mf6_block_in *in,
+                           mfmc_mf6_block_out *o)
+{
+    (void)c, (void)p, (void)family, (void)use_mode, (void)mirror, (void)in, (void)o;
+}
+#endif

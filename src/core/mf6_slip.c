@@ -20,17 +20,17 @@
 MFMC_MF6_LOCAL double mf_arg(double b, double c, double e, double x)
 {
     double bx = b * x;
-    return c * atan(e != 0.0 ? bx - e * (bx - atan(bx)) : bx);
+    return c * vm_atan(e != 0.0 ? bx - e * (bx - vm_atan(bx)) : bx);
 }
 
 MFMC_MF6_LOCAL double mf_sin(double b, double c, double d, double e, double x)
 {
-    return d * sin(mf_arg(b, c, e, x));
+    return d * vm_sin(mf_arg(b, c, e, x));
 }
 
 MFMC_MF6_LOCAL double mf_cos(double b, double c, double e, double x)
 {
-    return cos(mf_arg(b, c, e, x));
+    return vm_cos(mf_arg(b, c, e, x));
 }
 
 /* FY0-3: Kyg0, the camber stiffness (gamma independent). */
@@ -40,7 +40,7 @@ MFMC_MF6_LOCAL double kyg0_of(const mfmc_mf6_const *c, const mfmc_params *p,
     const double fz = pt->fz, dfz = pt->dfz;
     if (pt->family == MFMC_FAMILY_MF52) {
         /* MF 5.2 (D-14): Kya0,52 uses LKYC (sic), then Kyg0 = (PHY3 Kya0,52 + ...) LKYC */
-        double kya052 = p->PKY1 * c->fz0s * sin(p->PKY4 * atan(fz / (p->PKY2 * c->fz0s))) *
+        double kya052 = p->PKY1 * c->fz0s * vm_sin(p->PKY4 * vm_atan(fz / (p->PKY2 * c->fz0s))) *
                         p->LKYC;
         return (p->PHY3 * kya052 + fz * (p->PVY3 + p->PVY4 * dfz)) * p->LKYC;
     }
@@ -64,7 +64,7 @@ MFMC_MF6_FN void mfmc_mf6_turnslip(const mfmc_mf6_const *c, const mfmc_params *p
     pt->zeta0 = 0.0;
     /* TS-12: Kya at gamma* = 0 */
     pt->kya0 = p->PKY1 * c->fz0s * (1.0 + p->PPY1 * pt->dpi) *
-               sin(p->PKY4 * atan((pt->fz * c->inv_fz0s) /
+               vm_sin(p->PKY4 * vm_atan((pt->fz * c->inv_fz0s) /
                                   (p->PKY2 * (1.0 + p->PPY2 * pt->dpi)))) *
                pt->zeta3 * p->LKY;
     kya0p = pt->kya0 + MF6_EPS * mfmc_mf6_sgnp(pt->kya0);
@@ -83,7 +83,7 @@ MFMC_MF6_FN void mfmc_mf6_turnslip(const mfmc_mf6_const *c, const mfmc_params *p
         double x;
         bhyp = kyrp0 / (chyp * dhyp * kya0p);
         x = bhyp * r0 * phi;
-        pt->shyp = dhyp * sin(chyp * atan(x - ehyp * (x - atan(x)))) * pt->sgn_vx;
+        pt->shyp = dhyp * vm_sin(chyp * vm_atan(x - ehyp * (x - vm_atan(x)))) * pt->sgn_vx;
     }
     /* TS-16, TS-19 */
     pt->zeta5 = mfmc_mf6_cos_atan(p->QDTP1 * r0 * phi);
@@ -103,7 +103,7 @@ MFMC_MF6_FN void mfmc_mf6_fx0(const mfmc_mf6_const *c, const mfmc_params *p, con
     if (fz == 0.0)
         o->mux = 0.0;
     o->dx = o->mux * fz * pt->zeta1;                                         /* FX0-3 */
-    o->kxk = fz * (p->PKX1 + p->PKX2 * dfz) * exp(p->PKX3 * dfz) *
+    o->kxk = fz * (p->PKX1 + p->PKX2 * dfz) * vm_exp(p->PKX3 * dfz) *
              (1.0 + p->PPX1 * dpi + p->PPX2 * dpi * dpi) * p->LKX;           /* FX0-4 */
     o->bx = o->kxk / (o->cx * o->dx + MF6_EPS * mfmc_mf6_sgnp(o->dx));                /* FX0-5 */
     o->shx = (p->PHX1 + p->PHX2 * dfz) * p->LHX;                             /* FX0-6 */
@@ -131,7 +131,7 @@ MFMC_MF6_FN void mfmc_mf6_fy0(const mfmc_mf6_const *c, const mfmc_params *p, con
 
     /* FY0-1 */
     o->kya = p->PKY1 * c->fz0s * (1.0 + p->PPY1 * dpi) * (1.0 - p->PKY3 * fabs(gs)) *
-             sin(p->PKY4 * atan((fz * c->inv_fz0s) /
+             vm_sin(p->PKY4 * vm_atan((fz * c->inv_fz0s) /
                                 ((p->PKY2 + p->PKY5 * gs2) * (1.0 + p->PPY2 * dpi)))) *
              pt->zeta3 * p->LKY;
     kyap = o->kya + MF6_EPS * mfmc_mf6_sgnp(o->kya);
@@ -191,7 +191,7 @@ MFMC_MF6_FN void mfmc_mf6_mz0(const mfmc_mf6_const *c, const mfmc_params *p, con
             (1.0 + p->QBZ4 * g + p->QBZ5 * fabs(g)) * p->LKY / p->LMUY;
     o->ct = p->QCZ1;                                                         /* MZ0-8 */
     o->et = (p->QEZ1 + p->QEZ2 * dfz + p->QEZ3 * dfz * dfz) *
-            (1.0 + (p->QEZ4 + p->QEZ5 * gs) * MF6_2_PI * atan(o->bt * o->ct * o->at));
+            (1.0 + (p->QEZ4 + p->QEZ5 * gs) * MF6_2_PI * vm_atan(o->bt * o->ct * o->at));
     if (pt->limits && o->et > 1.0)                                           /* MZ0-9 */
         o->et = 1.0;
 
@@ -208,7 +208,7 @@ MFMC_MF6_FN void mfmc_mf6_mz0(const mfmc_mf6_const *c, const mfmc_params *p, con
         den = cdrp * ddrp * (1.0 - pt->eps_gamma);
         if (den != 0.0) {
             double bdrp = o->kzgr0 / den;
-            o->drp = ddrp * sin(cdrp * atan(bdrp * r0 * pt->phit));      /* phit, not phi */
+            o->drp = ddrp * vm_sin(cdrp * vm_atan(bdrp * r0 * pt->phit));      /* phit, not phi */
         } else {
             /* Mzp_inf = 0 (no load, no friction), QDRP1 = 0 or eps_gamma = 1: Drp -> 0,
              * its limit for DDrp -> 0 (src/core/mf6.md). */
@@ -222,7 +222,7 @@ MFMC_MF6_FN void mfmc_mf6_mz0(const mfmc_mf6_const *c, const mfmc_params *p, con
                 ((p->QDZ6 + p->QDZ7 * dfz) * p->LRES * pt->zeta2 +
                  ((p->QDZ8 + p->QDZ9 * dfz) * (1.0 + p->PPZ2 * dpi) +
                   (p->QDZ10 + p->QDZ11 * dfz) * fabs(gs)) * gs * p->LKZC * pt->zeta0) *
-                p->LMUY * pt->sgn_vx * cos(pt->as) +
+                p->LMUY * pt->sgn_vx * vm_cos(pt->as) +
             zeta8 - 1.0;
     /* MZ0-11 (By, Cy of the main Fy0 call) */
     o->br = (p->QBZ9 * p->LKY / p->LMUY + p->QBZ10 * fy0->by * fy0->cy) * pt->zeta6;
@@ -239,7 +239,10 @@ MFMC_MF6_FN double mfmc_mf6_gxa(const mfmc_params *p, const mfmc_mf6_point *pt)
     if (pt->limits && exa > 1.0)
         exa = 1.0;
     /* FXC-6, FXC-7 (Gxa0 = cos(0) = 1 exactly when SHxa = 0) */
-    return mf_cos(bxa, cxa, exa, as) / (shxa != 0.0 ? mf_cos(bxa, cxa, exa, shxa) : 1.0);
+    /* (the vectorised batch always divides: mf_cos(., 0) is exactly 1, and a select on a
+     * coefficient would not vectorise) */
+    return mf_cos(bxa, cxa, exa, as) /
+           ((MFMC_MF6_VECTOR || shxa != 0.0) ? mf_cos(bxa, cxa, exa, shxa) : 1.0);
 }
 
 MFMC_MF6_FN double mfmc_mf6_gyk(const mfmc_params *p, const mfmc_mf6_point *pt, double muy,
@@ -251,7 +254,7 @@ MFMC_MF6_FN double mfmc_mf6_gyk(const mfmc_params *p, const mfmc_mf6_point *pt, 
     /* FYC-1, FYC-2 (muy signed, FY0-15) */
     dvyk = muy * pt->fz * (p->RVY1 + p->RVY2 * dfz + p->RVY3 * gs) *
            mfmc_mf6_cos_atan(p->RVY4 * pt->as) * pt->zeta2;
-    *svyk = dvyk != 0.0 ? dvyk * sin(p->RVY5 * atan(p->RVY6 * pt->kappa)) * p->LVYKA : 0.0;
+    *svyk = dvyk != 0.0 ? dvyk * vm_sin(p->RVY5 * vm_atan(p->RVY6 * pt->kappa)) * p->LVYKA : 0.0;
     shyk = p->RHY1 + p->RHY2 * dfz;                                          /* FYC-3 */
     eyk = p->REY1 + p->REY2 * dfz;                                           /* FYC-4 */
     if (pt->limits && eyk > 1.0)
@@ -272,7 +275,7 @@ MFMC_MF6_FN double mfmc_mf6_cr_arg(const mfmc_params *p, const mfmc_mf6_point *p
     const double r0 = p->UNLOADED_RADIUS;
     double x;
     /* TS-20 */
-    double mzp90 = mz0->mzp_inf * MF6_2_PI * atan(p->QCRP2 * r0 * fabs(pt->phit)) * gyk;
+    double mzp90 = mz0->mzp_inf * MF6_2_PI * vm_atan(p->QCRP2 * r0 * fabs(pt->phit)) * gyk;
     if (mz0->drp != 0.0) {
         x = mzp90 / fabs(mz0->drp);                                          /* TS-21 */
     } else if (mzp90 == 0.0) {
@@ -303,6 +306,6 @@ MFMC_MF6_FN double mfmc_mf6_cos_cr(double x, double u)
     if (x > 1.0)
         return cosh(MF6_2_PI * acosh(x) * u);                  /* a = 0 */
     if (x < -1.0)
-        return cos(2.0 * u) * cosh(MF6_2_PI * acosh(-x) * u);  /* a = 2 */
-    return cos(MF6_2_PI * acos(x) * u);                        /* b = 0 */
+        return vm_cos(2.0 * u) * cosh(MF6_2_PI * acosh(-x) * u);  /* a = 2 */
+    return vm_cos(MF6_2_PI * acos(x) * u);                        /* b = 0 */
 }

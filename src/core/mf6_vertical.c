@@ -22,14 +22,15 @@ MFMC_MF6_FN double mfmc_mf6_mx(const mfmc_mf6_const *c, const mfmc_params *p, co
     fyr = fy * c->inv_fz0;
     q6 = p->QSX6 * fzr;
     /* MX-2 (TNO equation-manual form, D-11; MX-3 is algebraically the same).  A term whose
-     * coefficient is 0 is 0 (finite factors), so its transcendental calls are skipped. */
+     * coefficient is 0 is 0 (finite factors), so its transcendental calls are skipped -- in
+     * the scalar path; the vectorised batch forms the zero product instead (the same sum). */
     {
         double t4 = 0.0, t10 = 0.0;
-        if (p->QSX4 != 0.0)
-            t4 = p->QSX4 * cos(p->QSX5 * atan(q6 * q6)) *
-                 sin(p->QSX7 * g + p->QSX8 * atan(p->QSX9 * fyr));
-        if (p->QSX10 != 0.0)
-            t10 = p->QSX10 * atan(p->QSX11 * fzr) * g;
+        if (MFMC_MF6_VECTOR || p->QSX4 != 0.0)
+            t4 = p->QSX4 * vm_cos(p->QSX5 * vm_atan(q6 * q6)) *
+                 vm_sin(p->QSX7 * g + p->QSX8 * vm_atan(p->QSX9 * fyr));
+        if (MFMC_MF6_VECTOR || p->QSX10 != 0.0)
+            t10 = p->QSX10 * vm_atan(p->QSX11 * fzr) * g;
         return r0 * fzx * p->LMX *
                    (p->QSX1 * p->LVMX - p->QSX2 * g * (1.0 + p->PPMX1 * pt->dpi) +
                     p->QSX3 * fyr + t4 + t10) +
@@ -60,7 +61,7 @@ MFMC_MF6_FN double mfmc_mf6_my(const mfmc_mf6_const *c, const mfmc_params *p, co
         my = -r0 * p->FNOMIN * p->LMY *
              (p->QSY1 + p->QSY2 * fx * c->inv_fz0 + p->QSY3 * fabs(vr) + p->QSY4 * v4 +
               (p->QSY5 + p->QSY6 * fzr) * g * g) *
-             (pow(fzr, p->QSY7) * (pt->dpi == 0.0 ? 1.0 : pow(pt->p * c->inv_p0, p->QSY8)));
+             (vm_pow(fzr, p->QSY7) * (pt->dpi == 0.0 ? 1.0 : vm_pow(pt->p * c->inv_p0, p->QSY8)));
     }
     if (vx < 0.0)                                                            /* MY-4 */
         my = -my;
@@ -72,7 +73,7 @@ MFMC_MF6_FN double mfmc_mf6_my(const mfmc_mf6_const *c, const mfmc_params *p, co
         double l = -1.0 - p->VXLOW - h;
         if (kin >= l && kin <= h) {
             double r = (0.0 * (h - kin) + (0.5 * MFMC_PI) * (kin - (-1.0))) / (h - (-1.0));
-            my *= sin(r);
+            my *= vm_sin(r);
         }
         if (kin < l)
             my = -my;
@@ -103,7 +104,7 @@ MFMC_MF6_LOCAL void mf62_ctx_init(mf62_ctx *k, const mfmc_mf6_const *c, const mf
     k->rom = rom;
     k->cam = den != 0.0;
     k->den2 = den * den;
-    k->abstan = k->cam ? fabs(tan(g)) : 0.0;
+    k->abstan = k->cam ? fabs(vm_tan(g)) : 0.0;
     k->fy = fy;
     /* VT-12's first bracket, left to right up to the r-dependent Fy term */
     k->base = 1.0 + p->Q_V2 * c->r0_v0 * fabs(pt->omega) - fcx * fcx;
@@ -139,7 +140,7 @@ MFMC_MF6_LOCAL double fz62_at(const mf62_ctx *k, double r, double *rhoz)
     /* VT-12 (pow(x, 0) = 1 and a zero Q_FCY term are exact, so they are skipped) */
     fcy = 0.0;
     if (p->Q_FCY != 0.0)
-        fcy = (p->Q_FCY2 != 0.0 ? pow(x, p->Q_FCY2) : 1.0) * p->Q_FCY * (k->fy - sfyg) *
+        fcy = (p->Q_FCY2 != 0.0 ? vm_pow(x, p->Q_FCY2) : 1.0) * p->Q_FCY * (k->fy - sfyg) *
               k->c->inv_fz0;
     return ((k->base - fcy * fcy) * k->pf) * (k->c->qfz1 * x + p->Q_FZ2 * x * x) * p->FNOMIN;
 }
@@ -274,7 +275,7 @@ MFMC_MF6_FN void mfmc_mf6_patch(const mfmc_mf6_const *c, const mfmc_params *p, c
         /* CP-2 */
         double q = fzc / (czp * r0);
         *two_a = 2.0 * (r0 * (p->Q_RA2 * q + p->Q_RA1 * sqrt(q)));
-        *two_b = 2.0 * (w * (p->Q_RB2 * q + p->Q_RB1 * cbrt(q)));
+        *two_b = 2.0 * (w * (p->Q_RB2 * q + p->Q_RB1 * vm_cbrt(q)));
     }
 }
 
@@ -291,10 +292,10 @@ MFMC_MF6_FN void mfmc_mf6_relax(const mfmc_mf6_const *c, const mfmc_params *p, c
     if (pt->family == MFMC_FAMILY_MF52) {
         /* RX-4; PTY2 = 0 (missing key) takes the limit atan(+Inf) = pi/2 */
         double r0 = p->UNLOADED_RADIUS, arg;
-        *sigmax = (p->PTX1 + p->PTX2 * dfz) * exp(-p->PTX3 * dfz) * p->LSGKP * r0 * fz *
+        *sigmax = (p->PTX1 + p->PTX2 * dfz) * vm_exp(-p->PTX3 * dfz) * p->LSGKP * r0 * fz *
                   c->inv_fz0;
-        arg = p->PTY2 != 0.0 ? atan(fz / (p->PTY2 * c->fz0s)) : (fz > 0.0 ? 0.5 * MFMC_PI : 0.0);
-        *sigmay = p->PTY1 * sin(2.0 * arg) * (1.0 - p->PKY3 * fabs(pt->gamma)) * r0 *
+        arg = p->PTY2 != 0.0 ? vm_atan(fz / (p->PTY2 * c->fz0s)) : (fz > 0.0 ? 0.5 * MFMC_PI : 0.0);
+        *sigmay = p->PTY1 * vm_sin(2.0 * arg) * (1.0 - p->PKY3 * fabs(pt->gamma)) * r0 *
                   p->LFZO * p->LSGAL;
     } else {
         /* RX-3; a zero carcass stiffness gives sigma = 0 instead of Inf */

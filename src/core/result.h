@@ -7,7 +7,6 @@
 #ifndef MFMC_RESULT_H
 #define MFMC_RESULT_H
 
-#include <float.h>
 #include <math.h>
 
 #include "mfmc/mfmc.h"
@@ -34,20 +33,21 @@ static inline void mfmc_result_mirror(mfmc_result *r, double mirror)
 #undef MFMC_MIRROR_FIELD
 }
 
-/* Replace every non-finite double by 0; returns 1 when one was replaced.  |x| <= DBL_MAX
- * is false for NaN and +-Inf. */
+/* Replace every non-finite double by 0; returns 1 when one was replaced.  x - x is 0 for
+ * a finite x and NaN for NaN or +-Inf, so one sum of them tells whether any was replaced
+ * (kept in doubles, which the vectoriser handles better than a chain of int flags). */
 static inline int mfmc_result_sanitise(mfmc_result *r)
 {
-    int bad = 0;
-#define MFMC_SANITISE_FIELD(f)                     \
-    {                                              \
-        const int ok = fabs(r->f) <= DBL_MAX;      \
-        bad |= !ok;                                \
-        r->f = ok ? r->f : 0.0;                    \
+    double acc = 0.0;
+#define MFMC_SANITISE_FIELD(f)                    \
+    {                                             \
+        const double d = r->f - r->f;             \
+        acc += d;                                 \
+        r->f = d == 0.0 ? r->f : 0.0;             \
     }
     MFMC_RESULT_DOUBLES(MFMC_SANITISE_FIELD)
 #undef MFMC_SANITISE_FIELD
-    return bad;
+    return !(acc == 0.0);
 }
 
 #endif /* MFMC_RESULT_H */

@@ -15,9 +15,11 @@
 MFMC_MF6_FN int mfmc_standard_steady(const mfmc_mf6_const *c, const mfmc_params *p,
                                      int family, const mfmc_mf_input *in, mfmc_result *r)
 {
-    const double s = sin(in->gamma), co = cos(in->gamma);
+    double s, co;
     mfmc_wrench w, wc;
     int st;
+
+    vm_sincos(in->gamma, &s, &co);
 
     memset(r, 0, sizeof *r);
     st = mfmc_mf6_eval_point(c, p, family, in, r);
@@ -40,6 +42,10 @@ MFMC_MF6_FN int mfmc_standard_steady(const mfmc_mf6_const *c, const mfmc_params 
     r->mzc = wc.mz;
     r->r_transfer = r->rl;
     /* the rolling-resistance coefficient of the W-axis My (A.22 form) */
-    r->fr = (r->fz > 0.0 && r->rl > 0.0) ? -r->my / (r->fz * r->rl) : 0.0;
+    {
+        /* (nested selects of doubles: a vectoriser-friendly form of fz > 0 && rl > 0) */
+        const double fr = r->rl > 0.0 ? -r->my / (r->fz * r->rl) : 0.0;
+        r->fr = r->fz > 0.0 ? fr : 0.0;
+    }
     return st;
 }

@@ -503,4 +503,20 @@ static inline double vm_pow(double x, double y)
     return (y == 0.0 || x == 1.0) ? 1.0 : r;
 }
 
+/*
+ * cbrt(x) = sign(x) |x|^(1/3): the cube root from the double-double log and exp of vm_pow
+ * (1/3 rounded costs |log x| 2^-54 relative), then one Newton step on y^3 = |x|, which
+ * removes that and leaves about 1 ulp.  cbrt(+-0) = +-0, cbrt(+-Inf) = +-Inf, NaN -> NaN.
+ */
+static inline double vm_cbrt(double x)
+{
+    double a = vm_fabs_(x);
+    double y = vm_pow(a, 1.0/3.0);
+    int regular = a > 0.0 && a < HUGE_VAL;  /* false for 0, Inf and NaN */
+    double ys = regular ? y : 1.0;          /* keeps the Newton step finite */
+    double yn = ys - (ys*ys*ys - a)/(3.0*ys*ys);
+    double r = regular ? yn : (a == 0.0 ? 0.0 : a);
+    return vm_double_(vm_bits_(r) | (vm_bits_(x) & VM_SIGN_));
+}
+
 #endif
