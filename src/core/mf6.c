@@ -143,9 +143,14 @@ MFMC_MF6_FN void mfmc_mf6_point_init(const mfmc_mf6_const *c, const mfmc_params 
     pt->re_unconverged = 0;
     pt->sgn_vx = mfmc_mf6_sgn(vx);
 
+    /* tan of the raw alpha (IN-8), kept for BA-4 when alpha is not changed by IN-8/IN-10:
+     * one sincos serves IN-4, IN-8 and BA-4 */
+    double tan_raw = 0.0;
     if (pt->limits) {
-        double s;
-        pt->phit = in->phit * vm_cos(in->alpha);           /* IN-4 (raw alpha) */
+        double s, sin_a, cos_a;
+        vm_sincos(in->alpha, &sin_a, &cos_a);
+        tan_raw = sin_a / cos_a;
+        pt->phit = in->phit * cos_a;                      /* IN-4 (raw alpha) */
         pt->low = fabs(vx) <= vxlow;                      /* IN-5 */
         if (pt->low) {                                    /* IN-6 */
             pt->ws = 1.0 - 0.5 * (1.0 + vm_cos(MFMC_PI * vx / vxlow));
@@ -155,7 +160,7 @@ MFMC_MF6_FN void mfmc_mf6_point_init(const mfmc_mf6_const *c, const mfmc_params 
         }
         if (vx < 0.0)                                     /* IN-7 */
             pt->phit = -pt->phit;
-        s = fabs(vx) + fabs(vm_tan(in->alpha) * vx);         /* IN-8 */
+        s = fabs(vx) + fabs(tan_raw * vx);                /* IN-8 */
         if (s < vxlow)
             pt->alpha = in->alpha * s / vxlow;
         if (pt->low)                                      /* IN-9 */
@@ -224,7 +229,7 @@ MFMC_MF6_FN void mfmc_mf6_point_init(const mfmc_mf6_const *c, const mfmc_params 
     }
 
     /* BA-4: alpha*, gamma* */
-    pt->tan_alpha = vm_tan(pt->alpha);
+    pt->tan_alpha = (pt->limits && pt->alpha == in->alpha) ? tan_raw : vm_tan(pt->alpha);
     if (pt->star) {
         pt->as = pt->tan_alpha * pt->sgn_vx;
         pt->gs = vm_sin(pt->gamma);
