@@ -269,6 +269,114 @@ static void test_identical(void **state)
     }
 }
 
+/*
+ * The vectorised path (MF 5.2 / 6.1, standard model, use modes 111 and 121): random points
+ * over the whole domain of the sweep -- loads from -0.5 to 3 Fz0, |kappa| <= 1, |alpha| up
+ * to 85 deg, |gamma| up to 89.9 deg (beyond 89.5 is an error), Vx from -50 to 100 m/s with
+ * exact zeros and low speeds, pressures including negative ones, NaN and Inf -- in a
+ * count that is not a multiple of the kernel's block, with and without omega and a given
+ * pressure, mounted on either side; every field, flag and status identical to the bit.
+ * The other use modes and MF 6.2 take the scalar path inside the batch, which the same
+ * comparison covers.
+ */
+static double lcg_unit(uint64_t *s)
+{
+    *s = *s * 6364136223846793005ULL + 1442695040888963407ULL;
+    return (double)(*s >> 11) * (1.0 / 9007199254740992.0);
+}
+
+#define NRANDOM 1501
+
+static void random_points(const mfmc_params *p, uint64_t seed, double *fz, double *kappa,
+                          double *alpha, double *gamma, double *vx, double *phit,
+                          double *pressure, double *omega)
+{
+    uint64_t s = seed;
+    for (size_t i = 0; i < NRANDOM; i++) {
+        double u = lcg_unit(&s);
+        fz[i] = p->FNOMIN * (-0.5 + 3.5 * lcg_unit(&s));
+        kappa[i] = -1.0 + 2.0 * lcg_unit(&s);
+        alpha[i] = (-85.0 + 170.0 * lcg_unit(&s)) * DEG;
+        gamma[i] = (-89.9 + 179.8 * lcg_unit(&s)) * DEG;
+        vx[i] = -50.0 + 150.0 * lcg_unit(&s);
+        if (u < 0.05)
+            vx[i] = 0.0;
+        else if (u < 0.12)
+            vx[i] = p->VXLOW * (-1.5 + 3.0 * lcg_unit(&s));
+        phit[i] = -0.2 + 0.4 * lcg_unit(&s);
+        pressure[i] = p->INFLPRES * (0.5 + lcg_unit(&s));
+        if (u > 0.99)
+            pressure[i] = -1000.0;
+        omega[i] = vx[i] * (1.0 + kappa[i]) / p->UNLOADED_RADIUS;
+        if (u > 0.985 && u <= 0.99)
+            kappa[i] = NAN;
+        if (u > 0.98 && u <= 0.985)
+            alpha[i] = INFINITY;
+    }
+}
+
+static void test_vector_random(void **state)
+{
+    static const char *const files[] = {"tir/MagicFormula52_Parameters.tir",
+                                        "tir/MagicFormula61_Parameters.tir",
+                                        "tir/MagicFormula62_Parameters.tir"};
+    static const int modes[] = {111, 121, 211};
+    static const int sides[] = {0, 1, -1};
+    static double fz[NRANDOM], kappa[NRANDOM], alpha[NRANDOM], gamma[NRANDOM], vx[NRANDOM];
+    static double phit[NRANDOM], pressure[NRANDOM], omega[NRANDOM];
+    static mfmc_result ref[NRANDOM];
+    static int ref_st[NRANDOM];
+    static const char *ids[NRANDOM];
+    int want[MFMC_FIELD_COUNT];
+    (void)state;
+    for (int f = 0; f < MFMC_FIELD_COUNT; f++)
+        want[f] = 1;
+    for (size_t k = 0; k < sizeof files / sizeof files[0]; k++) {
+        hconfig cfg = {"random", 0, files[k], MFMC_MODEL_STANDARD, 111, 0};
+        mfmc_tyre *t = NULL;
+        MFMC_CHECK_STATUS(files[k], hconfig_load(&cfg, &t), MFMC_OK);
+        random_points(mfmc_tyre_params(t), 20261214u + k, fz, kappa, alpha, gamma, vx, phit,
+                      pressure, omega);
+        for (size_t m = 0; m < sizeof modes / sizeof modes[0]; m++) {
+            for (size_t sd = 0; sd < sizeof sides / sizeof sides[0]; sd++) {
+                for (int variant = 0; variant < 2; variant++) {
+                    /* variant 1: omega, phit and pressure given */
+                    mfmc_options o = {MFMC_MODEL_STANDARD, modes[m], sides[sd]};
+                    mfmc_steady_batch in = {fz, kappa, alpha, gamma, vx,
+                                            variant ? phit : NULL,
+                                            variant ? pressure : NULL,
+                                            variant ? omega : NULL};
+                    mfmc_batch_out out;
+                    cols c;
+                    char id[160];
+                    size_t nfail = 0;
+                    for (size_t i = 0; i < NRANDOM; i++) {
+                        mfmc_steady_input si = {fz[i], kappa[i], alpha[i], gamma[i], vx[i],
+                                                variant ? phit[i] : 0.0,
+                                                variant ? pressure[i] : 0.0,
+                                                variant ? omega[i] : 0.0, variant};
+                        memset(&ref[i], 0, sizeof ref[i]);
+                        ref_st[i] = mfmc_eval_steady(t, &o, &si, &ref[i]);
+                        ids[i] = "random point";
+                    }
+                    cols_alloc(&c, NRANDOM);
+                    memset(&out, 0, sizeof out);
+                    for (int f = 0; f < MFMC_FIELD_COUNT; f++)
+                        out.field[f] = c.v[f];
+                    out.status = c.status;
+                    out.flags = c.flags;
+                    (void)mfmc_eval_steady_batch(t, &o, NRANDOM, &in, &out, &nfail);
+                    snprintf(id, sizeof id, "batch r %s mode %d side %d variant %d",
+                             files[k], modes[m], sides[sd], variant);
+                    compare(id, ids, NRANDOM, &c, want, ref, ref_st);
+                    cols_free(&c);
+                }
+            }
+        }
+        mfmc_tyre_free(&t);
+    }
+}
+
 /* Argument rows: id, what is wrong, expected status. */
 enum arg_case { A_NULL_TYRE, A_NULL_IN, A_NULL_OUT, A_NULL_FZ, A_ZERO_N, A_HALF_TRANSIENT,
                 A_NULL_H, A_BAD_MODEL };
@@ -369,6 +477,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_identical),
+        cmocka_unit_test(test_vector_random),
         cmocka_unit_test(test_arguments),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
