@@ -204,3 +204,14 @@ if(NOT MFMC_SANITIZE AND CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
                          ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1:exitcode=66")
   endif()
 endif()
+
+# The batch kernel is vector code (x86-64 with gcc, where mf6_batch.c builds the AVX2 and
+# AVX-512 kernels): the generated code is checked, not only the speed.
+find_program(MFMC_OBJDUMP objdump)
+if(CMAKE_C_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64"
+   AND MFMC_OBJDUMP AND NOT MFMC_SANITIZE)
+  add_test(NAME hardening_batch_vectorised
+           COMMAND ${CMAKE_COMMAND} -DOBJDUMP=${MFMC_OBJDUMP}
+                   "-DOBJS=$<JOIN:$<TARGET_OBJECTS:mfmc_core_obj>,|>"
+                   -P ${MFMC_HARD_DIR}/check_vectorised.cmake)
+endif()

@@ -8,10 +8,13 @@
  *
  * Results are bit-identical to the scalar calls: point i of mfmc_eval_steady_batch gives
  * exactly the doubles mfmc_eval_steady gives for the same input and options (tested in
- * tests/hardening/batch_test.c).  That is a promise about the numbers, not about the
- * strategy: the batch runs the same per-point pipeline, because a vectorised libm (glibc
- * libmvec) rounds differently from the scalar libm and would break the identity;
- * tests/hardening/README.md explains the measurements and the choice.
+ * tests/hardening/batch_test.c, on random points over the whole domain too).  The standard
+ * model of an MF 5.2 / 6.1 tyre at steady state, in use modes 111 and 121, runs vectorised
+ * (AVX2 or AVX-512 on x86-64, chosen at run time; several times the scalar rate on one
+ * core): the vector kernel is compiled from the scalar path's own source, with mfmc's own
+ * transcendental functions, which round the same way in a vector lane as in a scalar
+ * call.  Every other case runs the scalar pipeline point by point, and saves the caller
+ * the loop.  tests/hardening/README.md has the measurements.
  *
  * Conventions:
  *   - Input arrays hold n doubles each; the optional ones may be NULL (see below).

@@ -1,0 +1,28 @@
+# cmake -P script: the batch kernel object (src/core/mf6_batch.c) really holds vector code.
+# Counts packed-double divisions on 256-bit (AVX2) and 512-bit (AVX-512) registers in the
+# disassembly: each kernel divides in every lane (the atan and tan quotients, the Magic
+# Formula's B = K/(C D)), so none means the loop was not vectorised.  -D OBJDUMP, -D OBJS
+# (the core's objects, separated by '|').
+string(REPLACE "|" ";" objs "${OBJS}")
+set(obj "")
+foreach(o ${objs})
+  if(o MATCHES "mf6_batch\\.c\\.o(bj)?$")
+    set(obj ${o})
+  endif()
+endforeach()
+if(NOT obj)
+  message(FATAL_ERROR "the object of mf6_batch.c is not among ${OBJS}")
+endif()
+execute_process(COMMAND ${OBJDUMP} -d --no-show-raw-insn ${obj} OUTPUT_VARIABLE asm
+                RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${OBJDUMP} failed on ${obj}")
+endif()
+string(REGEX MATCHALL "vdivpd[^\n]*%ymm" ymm "${asm}")
+string(REGEX MATCHALL "vdivpd[^\n]*%zmm" zmm "${asm}")
+list(LENGTH ymm n_ymm)
+list(LENGTH zmm n_zmm)
+message("mf6_batch.c: ${n_ymm} packed divisions on ymm (AVX2), ${n_zmm} on zmm (AVX-512)")
+if(n_ymm EQUAL 0 OR n_zmm EQUAL 0)
+  message(FATAL_ERROR "the batch kernel is not vectorised for AVX2 and AVX-512")
+endif()
