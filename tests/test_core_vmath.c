@@ -22,10 +22,10 @@
 
 /* ---- functions under test ------------------------------------------------------------------ */
 
-enum { F_ATAN, F_SIN, F_COS, F_SINCOS_S, F_SINCOS_C, F_TAN, F_EXP, F_LOG, F_POW, F_COUNT };
+enum { F_ATAN, F_SIN, F_COS, F_SINCOS_S, F_SINCOS_C, F_TAN, F_EXP, F_LOG, F_POW, F_CBRT, F_COUNT };
 
 static const char *const fname[F_COUNT] = {"atan", "sin", "cos", "sincos.s", "sincos.c",
-                                           "tan", "exp", "log", "pow"};
+                                           "tan", "exp", "log", "pow", "cbrt"};
 
 #if defined(VMATH_PROBE)
 
@@ -116,6 +116,7 @@ int main(int argc, char **argv)
     for (int i = 0; i < DUMP_N; i++) out[F_EXP][i] = vm_exp(in_x[i] * 0.01);
     for (int i = 0; i < DUMP_N; i++) out[F_LOG][i] = vm_log(in_x[i]);
     for (int i = 0; i < DUMP_N; i++) out[F_POW][i] = vm_pow(fabs(in_x[i]), in_y[i]);
+    for (int i = 0; i < DUMP_N; i++) out[F_CBRT][i] = vm_cbrt(in_x[i]);
     if (argc == 2) {
         FILE *fp = fopen(argv[1], "wb");
         if (!fp) return 2;
@@ -157,6 +158,7 @@ static double eval(int f, double x, double y)
     case F_EXP: return vm_exp(x);
     case F_LOG: return vm_log(x);
     case F_POW: return vm_pow(x, y);
+    case F_CBRT: return vm_cbrt(x);
     default: return NAN;
     }
 }
@@ -173,6 +175,7 @@ static long double ref(int f, long double x, long double y)
     case F_EXP: return expl(x);
     case F_LOG: return logl(x);
     case F_POW: return powl(x, y);
+    case F_CBRT: return cbrtl(x);
     default: return NAN;
     }
 }
@@ -211,12 +214,12 @@ typedef struct {
 
 #define N_DENSE 1000000L
 #define BOUNDED (-1.0)
-#define TRIG_ROWS(name, F, N)                                                                  \
-    {name " 1", F, LIN, -3.2, 3.2, 0, 0, 0, N, 1.0, 0},                                 \
-    {name " 2", F, LIN, -100.0, 100.0, 0, 0, 0, N, 1.0, 0},                             \
-    {name " 3", F, LOG2, 0x1p-30, 0x1p20, 0, 0, 1, N, 1.0, 0},                          \
-    {name " 4", F, LIN, 0x1p19, 0x1p20, 0, 0, 0, N, 1.0, 0},                            \
-    {name " 5", F, NEAR_PIO2, 0, 0, 0, 0, 0, N, 1.0, 0},                               \
+#define TRIG_ROWS(name, F, N, TOL)                                                                  \
+    {name " 1", F, LIN, -3.2, 3.2, 0, 0, 0, N, TOL, 0},                                 \
+    {name " 2", F, LIN, -100.0, 100.0, 0, 0, 0, N, TOL, 0},                             \
+    {name " 3", F, LOG2, 0x1p-30, 0x1p20, 0, 0, 1, N, TOL, 0},                          \
+    {name " 4", F, LIN, 0x1p19, 0x1p20, 0, 0, 0, N, TOL, 0},                            \
+    {name " 5", F, NEAR_PIO2, 0, 0, 0, 0, 0, N, TOL, 0},                               \
     {name " 6", F, LOG2, 0x1p20, 0x1p1023, 0, 0, 1, N, BOUNDED, 0},                     \
     {name " s1", F, VALUE, NAN, 0, 0, 0, 0, 1, 0, NAN},                                       \
     {name " s2", F, VALUE, INFINITY, 0, 0, 0, 0, 1, 0, NAN},                                  \
@@ -236,22 +239,23 @@ static const row rows[] = {
     {"atan s6", F_ATAN, VALUE, 0x1p-1074, 0, 0, 0, 0, 1, 0, 0x1p-1074},
     {"atan s7", F_ATAN, VALUE, 1.0, 0, 0, 0, 0, 1, 0, 0.78539816339744828},
     {"atan s8", F_ATAN, VALUE, -DBL_MAX, 0, 0, 0, 0, 1, 0, -1.5707963267948966},
-    /* sin, cos, sincos, tan: accurate for |x| <= 2^20, bounded beyond */
-    TRIG_ROWS("sin", F_SIN, N_DENSE),
+    /* sin, cos, sincos, tan: the bounds of vmath.h for |x| <= 2^20, bounded beyond */
+    TRIG_ROWS("sin", F_SIN, N_DENSE, 2.0),
     {"sin s4", F_SIN, VALUE, -0.0, 0, 0, 0, 0, 1, 0, -0.0},
     {"sin s5", F_SIN, VALUE, 0.0, 0, 0, 0, 0, 1, 0, 0.0},
     {"sin s6", F_SIN, VALUE, -0x1p-1074, 0, 0, 0, 0, 1, 0, -0x1p-1074},
     {"sin s7", F_SIN, VALUE, DBL_MAX, 0, 0, 0, 0, 1, BOUNDED, 0},
-    TRIG_ROWS("cos", F_COS, N_DENSE),
+    TRIG_ROWS("cos", F_COS, N_DENSE, 2.0),
     {"cos s4", F_COS, VALUE, -0.0, 0, 0, 0, 0, 1, 0, 1.0},
     {"cos s5", F_COS, VALUE, 0x1p-1074, 0, 0, 0, 0, 1, 0, 1.0},
     {"cos s6", F_COS, VALUE, -DBL_MAX, 0, 0, 0, 0, 1, BOUNDED, 0},
     /* sincos shares its kernels with sin and cos: half the points per component */
-    TRIG_ROWS("sincos.s", F_SINCOS_S, N_DENSE / 2),
+    TRIG_ROWS("sincos.s", F_SINCOS_S, N_DENSE / 2, 1.5),
     {"sincos.s s4", F_SINCOS_S, VALUE, -0.0, 0, 0, 0, 0, 1, 0, -0.0},
-    TRIG_ROWS("sincos.c", F_SINCOS_C, N_DENSE / 2),
+    {"sincos.s s5", F_SINCOS_S, VALUE, -0x1p-1074, 0, 0, 0, 0, 1, 0, -0x1p-1074},
+    TRIG_ROWS("sincos.c", F_SINCOS_C, N_DENSE / 2, 1.5),
     {"sincos.c s4", F_SINCOS_C, VALUE, -0.0, 0, 0, 0, 0, 1, 0, 1.0},
-    TRIG_ROWS("tan", F_TAN, N_DENSE),
+    TRIG_ROWS("tan", F_TAN, N_DENSE, 2.5),
     {"tan s4", F_TAN, VALUE, -0.0, 0, 0, 0, 0, 1, 0, -0.0},
     {"tan s5", F_TAN, VALUE, 0x1p-1060, 0, 0, 0, 0, 1, 0, 0x1p-1060},
     {"tan s6", F_TAN, VALUE, DBL_MAX, 0, 0, 0, 0, 1, BOUNDED, 0},
@@ -272,11 +276,11 @@ static const row rows[] = {
     {"exp s10", F_EXP, VALUE, 0x1p-1074, 0, 0, 0, 0, 1, 0, 1.0},
     {"exp s11", F_EXP, VALUE, -745.1, 0, 0, 0, 0, 1, 0, 0x1p-1074},
     /* log: every positive double, subnormals included */
-    {"log 1", F_LOG, BITS_POS, 0, 0, 0, 0, 0, N_DENSE, 1.0, 0},
-    {"log 2", F_LOG, LIN, 0.5, 2.0, 0, 0, 0, N_DENSE, 1.0, 0},
-    {"log 3", F_LOG, LIN, 0.999, 1.001, 0, 0, 0, N_DENSE, 1.0, 0},
-    {"log 4", F_LOG, LOG2, 0x1p-1074, 0x1p-1022, 0, 0, 0, N_DENSE, 1.0, 0},
-    {"log 5", F_LOG, LOG2, 0x1p-60, 0x1p60, 0, 0, 0, N_DENSE, 1.0, 0},
+    {"log 1", F_LOG, BITS_POS, 0, 0, 0, 0, 0, N_DENSE, 2.0, 0},
+    {"log 2", F_LOG, LIN, 0.5, 2.0, 0, 0, 0, N_DENSE, 2.0, 0},
+    {"log 3", F_LOG, LIN, 0.999, 1.001, 0, 0, 0, N_DENSE, 2.0, 0},
+    {"log 4", F_LOG, LOG2, 0x1p-1074, 0x1p-1022, 0, 0, 0, N_DENSE, 2.0, 0},
+    {"log 5", F_LOG, LOG2, 0x1p-60, 0x1p60, 0, 0, 0, N_DENSE, 2.0, 0},
     {"log s1", F_LOG, VALUE, NAN, 0, 0, 0, 0, 1, 0, NAN},
     {"log s2", F_LOG, VALUE, INFINITY, 0, 0, 0, 0, 1, 0, INFINITY},
     {"log s3", F_LOG, VALUE, -INFINITY, 0, 0, 0, 0, 1, 0, NAN},
@@ -287,8 +291,9 @@ static const row rows[] = {
     {"log s8", F_LOG, VALUE, -0x1p-1074, 0, 0, 0, 0, 1, 0, NAN},
     {"log s9", F_LOG, VALUE, 0x1p-1074, 0, 0, 0, 0, 1, 0, -744.44007192138122},
     /* pow, x >= 0: ordinary exponents, then |y log x| up to exp's limits */
-    {"pow 1", F_POW, LIN, 0.0, 10.0, -10.0, 10.0, 0, N_DENSE, 1.0, 0},
-    {"pow 2", F_POW, LIN, 0.5, 2.0, -3.0, 3.0, 0, N_DENSE, 1.0, 0},
+    {"pow 1", F_POW, LIN, 0.0, 10.0, -10.0, 10.0, 0, N_DENSE, 1.5, 0},
+    {"pow 2", F_POW, LIN, 0.5, 2.0, -3.0, 3.0, 0, N_DENSE, 1.5, 0},
+    {"pow 2b", F_POW, LIN, 0.05, 20.0, -7.0, 7.0, 0, N_DENSE, 3.0, 0}, /* |y log x| <= 21 */
     {"pow 3", F_POW, LIN, 0.0, 100.0, -150.0, 150.0, 0, N_DENSE, 3.0, 0},
     {"pow 4", F_POW, LIN, 0.5, 2.0, -1000.0, 1000.0, 0, N_DENSE, 16.0, 0}, /* |y log x| <= 700 */
     {"pow 5", F_POW, BITS_POS, 0, 0, -1.0, 1.0, 0, N_DENSE, 3.0, 0},
@@ -314,6 +319,19 @@ static const row rows[] = {
     {"pow s20", F_POW, VALUE, 10.0, 0, 3.0, 0, 0, 1, 0, 1000.0},
     {"pow s21", F_POW, VALUE, 1e-300, 0, 1e300, 0, 0, 1, 0, 0.0},
     {"pow s22", F_POW, VALUE, 0x1.0000000000001p0, 0, 1e300, 0, 0, 1, 0, INFINITY},
+    /* cbrt: both signs, subnormals, specials */
+    {"cbrt 1", F_CBRT, LIN, -10.0, 10.0, 0, 0, 0, N_DENSE, 1.0, 0},
+    {"cbrt 2", F_CBRT, BITS, 0, 0, 0, 0, 0, N_DENSE, 1.0, 0},
+    {"cbrt 3", F_CBRT, LOG2, 0x1p-1074, 0x1p-1022, 0, 0, 1, N_DENSE, 1.0, 0},
+    {"cbrt s1", F_CBRT, VALUE, NAN, 0, 0, 0, 0, 1, 0, NAN},
+    {"cbrt s2", F_CBRT, VALUE, INFINITY, 0, 0, 0, 0, 1, 0, INFINITY},
+    {"cbrt s3", F_CBRT, VALUE, -INFINITY, 0, 0, 0, 0, 1, 0, -INFINITY},
+    {"cbrt s4", F_CBRT, VALUE, 0.0, 0, 0, 0, 0, 1, 0, 0.0},
+    {"cbrt s5", F_CBRT, VALUE, -0.0, 0, 0, 0, 0, 1, 0, -0.0},
+    {"cbrt s6", F_CBRT, VALUE, 27.0, 0, 0, 0, 0, 1, 0, 3.0},
+    {"cbrt s7", F_CBRT, VALUE, -8.0, 0, 0, 0, 0, 1, 0, -2.0},
+    {"cbrt s8", F_CBRT, VALUE, 0x1p-1074, 0, 0, 0, 0, 1, 0, 0x1p-358},
+    {"cbrt 4", F_CBRT, LOG2, 0x1p1000, DBL_MAX, 0, 0, 1, N_DENSE / 10, 1.0, 0},
 };
 
 static long sample_index;
@@ -418,6 +436,7 @@ static void test_tan(void **state) { (void)state; run_function(F_TAN); }
 static void test_exp(void **state) { (void)state; run_function(F_EXP); }
 static void test_log(void **state) { (void)state; run_function(F_LOG); }
 static void test_pow(void **state) { (void)state; run_function(F_POW); }
+static void test_cbrt(void **state) { (void)state; run_function(F_CBRT); }
 
 int main(void)
 {
@@ -434,6 +453,7 @@ int main(void)
         cmocka_unit_test(test_exp),
         cmocka_unit_test(test_log),
         cmocka_unit_test(test_pow),
+        cmocka_unit_test(test_cbrt),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -8,7 +8,7 @@
 #                         that the batch API equals the scalar path.  x86-64 with AVX2+FMA.
 set(_vm_src ${CMAKE_CURRENT_SOURCE_DIR}/test_core_vmath.c)
 set(_vm_inc ${PROJECT_SOURCE_DIR}/src/core)
-set(_vm_functions vm_atan vm_sin vm_cos vm_sincos vm_tan vm_exp vm_log vm_pow)
+set(_vm_functions vm_atan vm_sin vm_cos vm_sincos vm_tan vm_exp vm_log vm_pow vm_cbrt)
 
 if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
   set(_vm_script ${CMAKE_CURRENT_BINARY_DIR}/vmath_vectorized.cmake)

@@ -11,22 +11,29 @@
  *     auto-vectorises a loop that calls them, and the vector lanes perform exactly the
  *     scalar operations, so a batch evaluation is bit-identical to the scalar one;
  *   - independent of FMA: they must be compiled with floating-point contraction off
- *     (-std=c11 in gcc implies -ffp-contract=off); the error-free transformations below
- *     (two-sum, Dekker's product) are written with plain operations and would be broken
+ *     (-std=c11 in gcc implies -ffp-contract=off); the exact splits below (fast two-sum,
+ *     products of 26-bit halves) are written with plain operations and would be broken
  *     by a contracting compiler.
  * -fno-trapping-math (or not) does not change results; it only lets gcc if-convert more.
+ * Speed over the last half ulp: plain Horner kernels, reductions that end in one rounded
+ * value (plus a tail only where it is free), extra precision only inside vm_pow.
  *
- * Accuracy, measured by tests/test_core_vmath.c against libquadmath (max error in ulps of
- * the correctly rounded result; see the table printed by that test):
+ * Accuracy, measured by tests/test_core_vmath.c against long double (max error in ulps of
+ * the correctly rounded result; >= 10^6 points per row, see the table printed by that test):
  *   vm_atan    0.71 ulp  whole double range
- *   vm_sin     0.77 ulp  |x| <= 2^20 (also on the doubles nearest k pi/2); finite, |.| <= 1 beyond
- *   vm_cos     0.79 ulp  |x| <= 2^20 (idem)
- *   vm_sincos  the same bits as vm_sin and vm_cos
- *   vm_tan     0.92 ulp  |x| <= 2^20; finite beyond
- *   vm_exp     0.76 ulp  whole range (subnormal results in units of 2^-1074)
- *   vm_log     0.54 ulp  whole range, subnormals included
- *   vm_pow     0.61 ulp  |y log x| <~ 25;  1.7 ulp |y log x| <~ 460;  10.5 ulp |y log x| <= 709
- *              (the error of the exponent, ~|y log x| 2^-60 absolute, is amplified by exp)
+ *   vm_sin     1.83 ulp  |x| <= 2^20; finite, |.| <= 1 beyond
+ *   vm_cos     1.82 ulp  |x| <= 2^20 (idem)
+ *   vm_sincos  1.07 ulp  |x| <= 2^20 (idem); not the same bits as vm_sin, vm_cos
+ *   vm_tan     2.30 ulp  |x| <= 2^20; finite beyond
+ *   vm_exp     0.98 ulp  whole range (subnormal results in units of 2^-1074)
+ *   vm_log     1.98 ulp  whole range, subnormals included
+ *   vm_pow     1.0 ulp   |y log x| <~ 20;  2.1 ulp |y log x| <~ 460;  11 ulp |y log x| <= 709
+ *              (the error of the exponent, ~|y log x| 2^-59 absolute, is amplified by exp)
+ *   vm_cbrt    0.95 ulp  whole range, subnormals included
+ * Trigonometric caveat: the reduction is accurate to ~2^-99 absolute (|x| <= 2^20), so the
+ * relative bound holds except within ~2^-40 of a nonzero multiple of pi/2, where sin, cos
+ * or tan is itself that small; on the doubles nearest k pi/2 (results ~2^-52) the error
+ * measured is <= 1.07 ulp (sin), but it is only guaranteed as ~2^-99 absolute.
  *
  * Every coefficient and split constant was derived by tools/vmath_coeffs/vmath_coeffs.c,
  * which prints the #defines below.
@@ -63,57 +70,64 @@
 #define VM_ATAN9 0.036510344827019717
 #define VM_ATAN10 -0.016265590075146087
 
-/* Cody-Waite split of pi/2: 33 + 33 + 33 bits (k*C1..3 exact for |k| < 2^20) + 53 bits */
+/* Cody-Waite split of pi/2: 33 + 33 bits (m*C1, m*C2 exact for |m| < 2^20) + 53 bits */
 #define VM_PIO2_1 1.5707963267341256 /* 0x1.921fb544p+0 */
 #define VM_PIO2_2 6.077100506303966e-11 /* 0x1.0b4611a6p-34 */
-#define VM_PIO2_3 2.0222662487111665e-21 /* 0x1.3198a2ep-69 */
-#define VM_PIO2_4 8.4784276603688985e-32 /* 0x1.b839a252049cp-104 */
+#define VM_PIO2_3 2.0222662487959506e-21 /* 0x1.3198a2e037073p-69 */
 #define VM_2OPI 0.63661977236758138 /* 0x1.45f306dc9c883p-1 */
+#define VM_1OPI 0.31830988618379069 /* 0x1.45f306dc9c883p-2 */
 
-/* SIN: degree 6 on [0, 0.616915]; relative error of the function 2.033e-21 (exact coefficients), 6.286e-18 (rounded to double) */
-#define VM_SIN0 -0.16666666666666666
-#define VM_SIN1 0.0083333333333333228
-#define VM_SIN2 -0.00019841269841254793
-#define VM_SIN3 2.7557319214060759e-06
-#define VM_SIN4 -2.5052104880768673e-08
-#define VM_SIN5 1.6058363024716254e-10
-#define VM_SIN6 -7.5785332334462373e-13
+/* SIN: degree 5 on [0, 0.616915]; relative error of the function 3.623e-18 (exact coefficients), 1.094e-17 (rounded to double) */
+#define VM_SIN0 -0.1666666666666663
+#define VM_SIN1 0.008333333333322113
+#define VM_SIN2 -0.00019841269829584633
+#define VM_SIN3 2.7557313619622488e-06
+#define VM_SIN4 -2.5050747477743363e-08
+#define VM_SIN5 1.5896213133166066e-10
 
-/* COS: degree 6 on [0, 0.616915]; relative error of the function 1.006e-22 (exact coefficients), 1.274e-18 (rounded to double) */
-#define VM_COS0 0.041666666666666664
-#define VM_COS1 -0.0013888888888888885
-#define VM_COS2 2.4801587301579716e-05
-#define VM_COS3 -2.7557319218663149e-07
-#define VM_COS4 2.0876755050876643e-09
-#define VM_COS5 -1.1470364892586795e-11
-#define VM_COS6 4.7410836665500229e-14
+/* COS: degree 5 on [0, 0.616915]; relative error of the function 5.566e-20 (exact coefficients), 1.137e-18 (rounded to double) */
+#define VM_COS0 0.041666666666666595
+#define VM_COS1 -0.0013888888888873047
+#define VM_COS2 2.4801587288846303e-05
+#define VM_COS3 -2.7557314177695059e-07
+#define VM_COS4 2.0875700618824802e-09
+#define VM_COS5 -1.1358524696035614e-11
+
+/* SINW: degree 7 on [0, 2.46773]; relative error of the function 2.763e-19 (exact coefficients), 4.084e-18 (rounded to double) */
+#define VM_SINW0 -0.16666666666666666
+#define VM_SINW1 0.0083333333333331944
+#define VM_SINW2 -0.00019841269841209169
+#define VM_SINW3 2.7557319211128703e-06
+#define VM_SINW4 -2.5052106871996542e-08
+#define VM_SINW5 1.6058939664403122e-10
+#define VM_SINW6 -7.6429903848131109e-13
+#define VM_SINW7 2.72116308417604e-15
 
 /* ln 2: a 42-bit head (k*L1 exact for |k| < 2^11) + a double tail */
 #define VM_LN2_1 0.69314718055989033 /* 0x1.62e42fefa38p-1 */
 #define VM_LN2_2 5.4979230187083712e-14 /* 0x1.ef35793c7673p-45 */
 #define VM_LN2 0.69314718055994529 /* 0x1.62e42fefa39efp-1 */
 #define VM_INVLN2 1.4426950408889634 /* 0x1.71547652b82fep+0 */
-/* EXP: degree 10 on [-0.346635, 0.346635]; relative error of the function 5.314e-20 (exact coefficients), 7.140e-19 (rounded to double) */
-#define VM_EXP0 0.5
-#define VM_EXP1 0.16666666666666682
-#define VM_EXP2 0.041666666666666095
-#define VM_EXP3 0.0083333333333170251
-#define VM_EXP4 0.0013888888889115767
-#define VM_EXP5 0.00019841269896408927
-#define VM_EXP6 2.4801586926457975e-05
-#define VM_EXP7 2.7557234836269987e-06
-#define VM_EXP8 2.7557581931648979e-07
-#define VM_EXP9 2.5112045958405085e-08
-#define VM_EXP10 2.0826618364035583e-09
-/* LOG: degree 7 on [0, 0.0294426]; relative error of the function 8.134e-21 (exact coefficients), 2.860e-19 (rounded to double) */
-#define VM_LOG0 0.66666666666666663
-#define VM_LOG1 0.40000000000006231
-#define VM_LOG2 0.2857142856909039
-#define VM_LOG3 0.22222222646182696
-#define VM_LOG4 0.18181775710241302
-#define VM_LOG5 0.1538708896804972
-#define VM_LOG6 0.13250155210897357
-#define VM_LOG7 0.13251018138732681
+/* EXP: degree 9 on [-0.346635, 0.346635]; relative error of the function 3.628e-18 (exact coefficients), 1.058e-17 (rounded to double) */
+#define VM_EXP0 0.50000000000000111
+#define VM_EXP1 0.16666666666666413
+#define VM_EXP2 0.041666666666530079
+#define VM_EXP3 0.0083333333334945636
+#define VM_EXP4 0.0013888888943654923
+#define VM_EXP5 0.00019841269506416711
+#define VM_EXP6 2.4801493070380517e-05
+#define VM_EXP7 2.7557586463968735e-06
+#define VM_EXP8 2.7630259439346225e-07
+#define VM_EXP9 2.5000050739469148e-08
+
+/* LOG: degree 6 on [0, 0.0294426]; relative error of the function 1.227e-18 (exact coefficients), 1.556e-18 (rounded to double) */
+#define VM_LOG0 0.6666666666666734
+#define VM_LOG1 0.3999999999941572
+#define VM_LOG2 0.28571428742174626
+#define VM_LOG3 0.22222198593093376
+#define VM_LOG4 0.18183563391349816
+#define VM_LOG5 0.15314071976379293
+#define VM_LOG6 0.14795759487621857
 
 /* ---- helpers ------------------------------------------------------------------------------ */
 
@@ -143,34 +157,6 @@ static inline int vm_finite_(double x) { return (vm_bits_(x) & VM_EXP_MASK_) != 
 /* 1.5*2^52: adding and subtracting it rounds |y| < 2^51 to the nearest integer, and the
  * integer's low bits are then the low bits of the sum's significand */
 #define VM_ROUND_ 6755399441055744.0
-
-/* two-sum: s + e == a + b exactly, whatever the magnitudes (Knuth) */
-static inline double vm_two_sum_(double a, double b, double *e)
-{
-    double s = a + b;
-    double bb = s - a;
-    *e = (a - (s - bb)) + (b - bb);
-    return s;
-}
-
-/* Veltkamp split: hi has 26 significant bits, hi + lo == a (|a| < 2^996) */
-static inline double vm_split_(double a, double *lo)
-{
-    double g = a*134217729.0; /* 2^27 + 1 */
-    double hi = g - (g - a);
-    *lo = a - hi;
-    return hi;
-}
-
-/* Dekker's product: p + e == a*b exactly, without FMA */
-static inline double vm_two_prod_(double a, double b, double *e)
-{
-    double al, bl;
-    double ah = vm_split_(a, &al), bh = vm_split_(b, &bl);
-    double p = a*b;
-    *e = ((ah*bh - p) + ah*bl + al*bh) + al*bl;
-    return p;
-}
 
 /* ---- atan --------------------------------------------------------------------------------- */
 
@@ -218,66 +204,131 @@ static inline double vm_atan(double x)
 /* ---- sin, cos, sincos, tan ---------------------------------------------------------------- */
 
 /*
- * x = k pi/2 + (rh + rl), |rh| <= pi/4 (+ a hair), q = k mod 4.  Cody-Waite: pi/2 =
- * C1 + C2 + C3 + C4 with 33-bit C1..C3, so k*C1..3 are exact for |k| < 2^20, x - k C1 is
- * exact (Sterbenz) and the two following subtractions keep their rounding errors
- * (two-sum): r carries ~150 bits of pi/2, enough that even the doubles closest to a multiple
- * of pi/2 below 2^20 (r ~ 2^-52) keep full relative precision.  (A 3-part split, 119
- * bits, leaves those ~2^20 2^-119 = 2^-99 off: tens of ulps.)  Above |x| = 2^20 the
- * reduction slowly loses accuracy; where it has failed altogether (|r| > 0.8, |x| >~ 2^51),
- * r = 0 and q = 0 are used: bounded, finite, meaningless -- sin/cos of such x is noise anyway.
+ * a - m pi/2 = r + rl for a >= 0 and an integer (or, for cos, odd) m with |m| < 2^20, close
+ * to a/(pi/2).  Cody-Waite with pi/2 = C1 + C2 + C3, C1 and C2 of 33 bits (m C1, m C2
+ * exact) and a 53-bit C3: 119 bits of pi/2.  a - m C1 is exact by Sterbenz except for m = 1
+ * and a < C1/2, which only cos meets (with_hl: its error is recovered, because there
+ * |m C1| > a).  hi - m C2 keeps its rounding error (fast two-sum: it is exact when |hi| >=
+ * |m C2|, and otherwise hi - m C2 is itself exact, being a multiple of 2^-65 below 2^-12),
+ * and r + rl carries the sum to ~|m| 2^-119: an absolute error of ~2^-99 for |x| <= 2^20,
+ * rounded r plus a tail, no double-double arithmetic after it.
+ * Caveat: that is an absolute bound.  Where sin or cos is itself tiny, i.e. x within
+ * ~2^-40 of a nonzero multiple of pi/2, the relative error grows as 2^-99/|result| (the
+ * doubles nearest k pi/2 below 2^20 have results ~2^-52: tens of ulps there, ~2^-99 absolute).
  */
-static inline double vm_reduce_pio2_(double x, double *rl, uint64_t *q)
+static inline double vm_sub_pio2_(double a, double m, double *rl, int with_hl)
 {
-    double kb = x*VM_2OPI + VM_ROUND_;
-    double k = kb - VM_ROUND_;
-    double t1 = x - k*VM_PIO2_1;
-    double e2, e3;
-    double s = vm_two_sum_(t1, -(k*VM_PIO2_2), &e2);
-    double u = vm_two_sum_(s, -(k*VM_PIO2_3), &e3);
-    double lo = (e2 + e3) - k*VM_PIO2_4;
-    double r = u + lo;
-    double l = lo - (r - u);
-    int ok = vm_fabs_(r) <= 0.8;
-    *rl = ok ? l : 0.0;
-    *q = ok ? (vm_bits_(kb) & 3u) : 0u;
-    return ok ? r : 0.0;
+    double hm = m*VM_PIO2_1;
+    double hi = a - hm;
+    double hl = with_hl ? a - (hi + hm) : 0.0;
+    double w = m*VM_PIO2_2;
+    double t = hi - w;
+    double tl = (hi - t) - w;
+    double lo = (tl + hl) - m*VM_PIO2_3;
+    double r = t + lo;
+    *rl = lo - (r - t);
+    return r;
 }
 
-/* sin(rh + rl) = sh + sl (unrounded sum), |rh| <= pi/4: rh + rh^3 S(rh^2) + rl cos(rh) */
-static inline double vm_sin_k_(double rh, double rl, double *sl)
+/* sin(r + rl) for |r| <= pi/2: r + r^3 W(r^2) + rl cos r, with cos r ~ 1 - r^2/2 (the
+ * error of that approximation times |rl| <= 2^-53 costs < 0.25 ulp) */
+static inline double vm_sinw_k_(double r, double rl)
 {
-    double u = rh*rh;
-    double p = VM_SIN6;
-    p = p*u + VM_SIN5;
+    double u = r*r;
+    double p = VM_SINW7;
+    p = p*u + VM_SINW6;
+    p = p*u + VM_SINW5;
+    p = p*u + VM_SINW4;
+    p = p*u + VM_SINW3;
+    p = p*u + VM_SINW2;
+    p = p*u + VM_SINW1;
+    p = p*u + VM_SINW0;
+    return r + (r*u*p + rl*(1.0 - 0.5*u));
+}
+
+/* sin(r + rl), |r| <= pi/4: r + r^3 S(r^2) + rl (rl cos r ~ rl: < 0.15 ulp) */
+static inline double vm_sin_k_(double r, double rl)
+{
+    double u = r*r;
+    double p = VM_SIN5;
     p = p*u + VM_SIN4;
     p = p*u + VM_SIN3;
     p = p*u + VM_SIN2;
     p = p*u + VM_SIN1;
     p = p*u + VM_SIN0;
-    *sl = rh*u*p + rl*(1.0 - 0.5*u);
-    return rh;
+    return r + (r*u*p + rl);
 }
 
-/* cos(rh + rl) = ch + cl: 1 - rh^2/2 + rh^4 C(rh^2) - rl rh.  rh^2 is formed exactly (Dekker)
- * and 1 - rh^2/2 error-free, since that head is the term whose rounding would cost
- * 0.3 ulp near pi/4. */
-static inline double vm_cos_k_(double rh, double rl, double *cl)
+/* cos(r + rl), |r| <= pi/4: 1 - r^2/2 + r^4 C(r^2) - r rl.  1 - r^2/2 keeps the rounding
+ * error of the subtraction (exact: r^2/2 <= 1); the rounding of r^2 itself (<= 0.3 ulp of
+ * the result) is accepted. */
+static inline double vm_cos_k_(double r, double rl)
 {
-    double ul;
-    double u = vm_two_prod_(rh, rh, &ul);
+    double u = r*r;
     double h = 0.5*u;
     double w = 1.0 - h;
-    double ew = (1.0 - w) - h; /* exact: |h| <= 1 */
-    double p = VM_COS6;
-    p = p*u + VM_COS5;
+    double ew = (1.0 - w) - h;
+    double p = VM_COS5;
     p = p*u + VM_COS4;
     p = p*u + VM_COS3;
     p = p*u + VM_COS2;
     p = p*u + VM_COS1;
     p = p*u + VM_COS0;
-    *cl = ((ew - 0.5*ul) - rl*rh) + u*u*p;
-    return w;
+    return w + (ew + (u*u*p - r*rl));
+}
+
+/*
+ * sin x = sign(x) (-1)^k sin r, |x| = k pi + r, |r| <= pi/2: one reduction and one
+ * polynomial (no quadrant blend of two kernels).  Computed on |x| with the sign put back
+ * last, so sin(-x) = -sin(x) exactly and sin(-0) = -0; for |x| < 2^-26 the result is x.
+ * Accuracy: see the top of the file; beyond |x| ~ 2^21 the reduction degrades, and where
+ * it has failed (|r| > pi/2, |x| >~ 2^51) r = 0 is used: finite, |.| <= 1, meaningless.
+ * NaN and +-Inf give NaN.
+ */
+static inline double vm_sin(double x)
+{
+    double a = vm_fabs_(x);
+    double kb = a*VM_1OPI + VM_ROUND_;
+    double k = kb - VM_ROUND_;
+    double rl;
+    double r = vm_sub_pio2_(a, 2.0*k, &rl, 0);
+    int ok = vm_fabs_(r) <= 1.5709;
+    double y = vm_sinw_k_(ok ? r : 0.0, ok ? rl : 0.0);
+    uint64_t flip = ok ? (vm_bits_(kb) & 1u) << 63 : 0u;
+    double res = vm_double_(vm_bits_(y) ^ flip ^ (vm_bits_(x) & VM_SIGN_));
+    return vm_finite_(x) ? res : x - x;
+}
+
+/*
+ * cos x = (-1)^(j+1) sin r, |x| = (2j + 1) pi/2 + r, |r| <= pi/2: the same kernel as sin,
+ * on |x|, so cos(-x) = cos(x) exactly.  Failed reduction (|x| >~ 2^51): r = 0, result 0.
+ */
+static inline double vm_cos(double x)
+{
+    double a = vm_fabs_(x);
+    double kb = (a*VM_1OPI - 0.5) + VM_ROUND_;
+    double j = kb - VM_ROUND_;
+    double rl;
+    double r = vm_sub_pio2_(a, 2.0*j + 1.0, &rl, 1);
+    int ok = vm_fabs_(r) <= 1.5709;
+    double y = vm_sinw_k_(ok ? r : 0.0, ok ? rl : 0.0);
+    uint64_t flip = ok ? (~vm_bits_(kb) & 1u) << 63 : 0u;
+    double res = vm_double_(vm_bits_(y) ^ flip);
+    return vm_finite_(x) ? res : x - x;
+}
+
+/* |x| = k pi/2 + r, |r| <= pi/4 (+ a hair), q = k mod 4; r = 0, q = 0 where the
+ * reduction has failed (|x| >~ 2^51) */
+static inline double vm_reduce_pio4_(double a, double *rl, uint64_t *q)
+{
+    double kb = a*VM_2OPI + VM_ROUND_;
+    double k = kb - VM_ROUND_;
+    double l;
+    double r = vm_sub_pio2_(a, k, &l, 0);
+    int ok = vm_fabs_(r) <= 0.7854;
+    *rl = ok ? l : 0.0;
+    *q = ok ? (vm_bits_(kb) & 3u) : 0u;
+    return ok ? r : 0.0;
 }
 
 /* flips the sign of v when bit 1 of q is set */
@@ -287,83 +338,43 @@ static inline double vm_qsign_(double v, uint64_t q)
 }
 
 /*
- * Accuracy: < 1 ulp for |x| <= 2^20 (measured, see the test); beyond, finite with
- * |result| <= 1.  NaN and +-Inf give NaN.  For |x| < 2^-26 sin x = x, correctly rounded,
- * which keeps sin(-0) = -0.
+ * sin and cos together: one quadrant reduction and the two short kernels, blended by
+ * quadrant.  Cheaper than vm_sin + vm_cos, but not the same bits (each within its bound;
+ * see the top of the file).  Same special values as vm_sin, vm_cos.
  */
 static inline void vm_sincos(double x, double *s, double *c)
 {
+    double a = vm_fabs_(x);
     double rl;
     uint64_t q;
-    double rh = vm_reduce_pio2_(x, &rl, &q);
-    double sl, cl;
-    double sh = vm_sin_k_(rh, rl, &sl);
-    double ch = vm_cos_k_(rh, rl, &cl);
-    double sv = sh + sl, cv = ch + cl;
+    double r = vm_reduce_pio4_(a, &rl, &q);
+    double sv = vm_sin_k_(r, rl), cv = vm_cos_k_(r, rl);
     int odd = (q & 1u) != 0;
     double sr = vm_qsign_(odd ? cv : sv, q);
     double cr = vm_qsign_(odd ? sv : cv, q + 1u);
     int fin = vm_finite_(x);
-    int tiny = vm_fabs_(x) < 0x1p-26;
-    *s = fin ? (tiny ? x : sr) : x - x;
+    *s = fin ? vm_double_(vm_bits_(sr) ^ (vm_bits_(x) & VM_SIGN_)) : x - x;
     *c = fin ? cr : x - x;
 }
 
-static inline double vm_sin(double x)
-{
-    double rl;
-    uint64_t q;
-    double rh = vm_reduce_pio2_(x, &rl, &q);
-    double sl, cl;
-    double sh = vm_sin_k_(rh, rl, &sl);
-    double ch = vm_cos_k_(rh, rl, &cl);
-    double r = vm_qsign_((q & 1u) ? ch + cl : sh + sl, q);
-    return vm_finite_(x) ? (vm_fabs_(x) < 0x1p-26 ? x : r) : x - x;
-}
-
-static inline double vm_cos(double x)
-{
-    double rl;
-    uint64_t q;
-    double rh = vm_reduce_pio2_(x, &rl, &q);
-    double sl, cl;
-    double sh = vm_sin_k_(rh, rl, &sl);
-    double ch = vm_cos_k_(rh, rl, &cl);
-    double r = vm_qsign_((q & 1u) ? sh + sl : ch + cl, q + 1u);
-    return vm_finite_(x) ? r : x - x;
-}
-
 /*
- * tan x = sin r / cos r (q even) or -cos r / sin r (q odd), the quotient of the two
- * unrounded double-double kernels, with one Newton correction of the division
- * (the residual n - t d formed exactly by Dekker's product), so the result is rounded
- * about once: < 1 ulp for |x| <= 2^20; finite for every finite x (the reduction's
- * fallback r = 0, q = 0 gives 0).  tan(-0) = -0.
+ * tan x = sin r / cos r (q even) or -cos r / sin r (q odd), the plain quotient of the two
+ * rounded kernels (their errors add: see the top of the file); on |x| with the sign put
+ * back, so tan(-x) = -tan(x) and tan(-0) = -0.  The divisor is nonzero in every selected
+ * lane (sin r = 0 only for r = 0, where q is even); finite for every finite x.
  */
 static inline double vm_tan(double x)
 {
+    double a = vm_fabs_(x);
     double rl;
     uint64_t q;
-    double rh = vm_reduce_pio2_(x, &rl, &q);
-    double sl, cl;
-    double sh = vm_sin_k_(rh, rl, &sl);
-    double ch = vm_cos_k_(rh, rl, &cl);
+    double r = vm_reduce_pio4_(a, &rl, &q);
+    double sv = vm_sin_k_(r, rl), cv = vm_cos_k_(r, rl);
     int odd = (q & 1u) != 0;
-    /* renormalise the kernels' (head, tail) pairs, so that the tails are below an ulp and
-     * the first-order correction below is exact to second order (fast two-sum: |h| > |l|) */
-    double sv = sh + sl, cv = ch + cl;
-    double sve = sl - (sv - sh), cve = cl - (cv - ch);
-    double nh = odd ? cv : sv, nl = odd ? cve : sve;
-    double dh = odd ? sv : cv, dl = odd ? sve : cve;
-    /* dh = sin r can only be 0 with x = 0 (then q is even) or in the r = 0 fallback
-     * (q = 0 too), so the division is by a nonzero number in every selected lane */
-    double t = nh/dh;
-    double pl;
-    double ph = vm_two_prod_(t, dh, &pl);
-    double corr = (((nh - ph) - pl) + nl - t*dl)/dh;
-    double r = t + corr;
-    r = odd ? -r : r;
-    return vm_finite_(x) ? (vm_fabs_(x) < 0x1p-27 ? x : r) : x - x;
+    double t = (odd ? cv : sv)/(odd ? sv : cv);
+    t = odd ? -t : t;
+    double res = vm_double_(vm_bits_(t) ^ (vm_bits_(x) & VM_SIGN_));
+    return vm_finite_(x) ? res : x - x;
 }
 
 /* ---- exp ---------------------------------------------------------------------------------- */
@@ -371,13 +382,14 @@ static inline double vm_tan(double x)
 /*
  * exp(x + xl), |xl| << |x| (xl = 0 for vm_exp; pow's low part of y log x).
  * x = k ln2 + r, |r| <= ln2/2: k by the rounding trick, r = (x - k L1) + (xl - k L2) with
- * a 42-bit L1 (k L1 and the subtraction exact) kept as rh + rl.  exp(r) = 1 + r + r^2 E(r)
- * (minimax), with 1 + rh added error-free, so the sum is rounded once.  2^k is applied as
- * two factors 2^k1 2^k2 built from exponent bits, so that every k from -1076 to 1024 is
- * representable; the first product is exact and the second rounds once, also into the
- * subnormal range (there the already-rounded significand is rounded again: up to ~1 ulp
- * of the subnormal spacing).  x is clamped to [-746, 710] first (NaN passes), which
- * still overflows to +Inf or underflows to 0 where exp does.
+ * a 42-bit L1 (k L1 and the subtraction exact), rounded once.  exp(r) = 1 + (r + r^2 E(r)),
+ * E of degree 9 (minimax), plain Horner.  (A table of 2^(j/64) would shorten E, but gcc
+ * does not vectorise its lookup in an if-converted loop.)  2^k is applied as two factors
+ * 2^k1 2^k2 built from exponent bits, so that every k from -1076 to 1024 is representable;
+ * the first product is exact and the second rounds once, also into the subnormal range
+ * (there the already-rounded significand is rounded again: up to ~1 ulp of the subnormal
+ * spacing).  x is clamped to [-746, 710] first (NaN passes), which still overflows to +Inf
+ * or underflows to 0 where exp does.
  */
 static inline double vm_exp_dd_(double x, double xl)
 {
@@ -385,25 +397,18 @@ static inline double vm_exp_dd_(double x, double xl)
     xc = xc < -746.0 ? -746.0 : xc;
     double kb = xc*VM_INVLN2 + VM_ROUND_;
     double k = kb - VM_ROUND_;
-    double hi = xc - k*VM_LN2_1;
-    double lo = xl - k*VM_LN2_2;
-    double rl;
-    double rh = vm_two_sum_(hi, lo, &rl);
-    double p = VM_EXP10;
-    p = p*rh + VM_EXP9;
-    p = p*rh + VM_EXP8;
-    p = p*rh + VM_EXP7;
-    p = p*rh + VM_EXP6;
-    p = p*rh + VM_EXP5;
-    p = p*rh + VM_EXP4;
-    p = p*rh + VM_EXP3;
-    p = p*rh + VM_EXP2;
-    p = p*rh + VM_EXP1;
-    p = p*rh + VM_EXP0;
-    double tail = (rl + rl*rh) + rh*rh*p; /* rl exp(rh) ~ rl (1 + rh) */
-    double a = 1.0 + rh;
-    double ea = (1.0 - a) + rh; /* exact: |rh| < 1 */
-    double y = a + (ea + tail);
+    double r = (xc - k*VM_LN2_1) + (xl - k*VM_LN2_2);
+    double p = VM_EXP9;
+    p = p*r + VM_EXP8;
+    p = p*r + VM_EXP7;
+    p = p*r + VM_EXP6;
+    p = p*r + VM_EXP5;
+    p = p*r + VM_EXP4;
+    p = p*r + VM_EXP3;
+    p = p*r + VM_EXP2;
+    p = p*r + VM_EXP1;
+    p = p*r + VM_EXP0;
+    double y = 1.0 + (r + r*r*p);
     /* k + 2048 from the significand bits of kb (wraps harmlessly for NaN) */
     uint64_t kk = vm_bits_(kb) - vm_bits_(VM_ROUND_) + 2048u;
     uint64_t e1 = (kk >> 1) - 1u;        /* biased exponent of 2^k1, k1 = floor(k/2) */
@@ -411,21 +416,19 @@ static inline double vm_exp_dd_(double x, double xl)
     return (y*vm_double_(e1 << 52))*vm_double_(e2 << 52);
 }
 
-/* exp: < 1 ulp for normal results; exp(x) overflows to +Inf for x > 709.78, is 0 below
- * -745.13, and subnormal results are within ~1 ulp of their spacing.  NaN -> NaN. */
+/* exp: overflows to +Inf for x > 709.78, is 0 below -745.13, and subnormal results are
+ * within ~1 ulp of their spacing.  NaN -> NaN.  Accuracy: see the top of the file. */
 static inline double vm_exp(double x) { return vm_exp_dd_(x, 0.0); }
 
 /* ---- log ---------------------------------------------------------------------------------- */
 
 /*
- * log x = hi + lo for positive finite x (other inputs: garbage, see vm_log).
  * x = 2^k m, m in [sqrt(1/2), sqrt 2), taken from the bits (subnormals scaled by 2^54
- * first).  log m = 2 atanh(s) = 2s + s^3 L(s^2), s = f/(2 + f), f = m - 1 (exact); s is
- * carried as s + sl, its division corrected with Dekker's product, because the error of
- * a plain quotient would go straight into the result.  k L1 + 2s is summed error-free.
+ * first); f = m - 1 (exact), log m = 2 atanh(s) = 2s + s^3 L(s^2), s = f/(2 + f).
+ * Returns k, m - 1 and 2 + f (and its rounding error) for vm_log and vm_pow.
  */
 #define VM_SQRTHALF_BITS_ 0x3fe6a09e667f3bcdu
-static inline double vm_log_dd_(double x, double *lo)
+static inline double vm_log_reduce_(double x, double *f, double *d, double *dl)
 {
     int sub = x < 0x1p-1022;
     double xs = sub ? x*0x1p54 : x;
@@ -434,39 +437,33 @@ static inline double vm_log_dd_(double x, double *lo)
     double m = vm_double_((u & 0x000fffffffffffffu) + VM_SQRTHALF_BITS_);
     /* k as a double without an integer conversion (AVX2 has none for 64-bit integers) */
     double k = vm_double_(0x4330000000000000u | kb) - (0x1p52 + 1023.0);
-    k = sub ? k - 54.0 : k;
-    double f = m - 1.0;
-    double d = 2.0 + f;
-    double dl = (2.0 - d) + f; /* exact: |f| < 2 */
-    double s = f/d;
-    double pl;
-    double ph = vm_two_prod_(s, d, &pl);
-    double sl = (((f - ph) - pl) - s*dl)/d;
-    double z = s*s;
-    double p = VM_LOG7;
-    p = p*z + VM_LOG6;
+    *f = m - 1.0;
+    *d = 2.0 + *f;
+    *dl = (2.0 - *d) + *f; /* exact: |f| < 2 */
+    return sub ? k - 54.0 : k;
+}
+
+static inline double vm_log_poly_(double z)
+{
+    double p = VM_LOG6;
     p = p*z + VM_LOG5;
     p = p*z + VM_LOG4;
     p = p*z + VM_LOG3;
     p = p*z + VM_LOG2;
     p = p*z + VM_LOG1;
     p = p*z + VM_LOG0;
-    double e;
-    double hs = vm_two_sum_(k*VM_LN2_1, 2.0*s, &e);
-    /* sl enters through the derivative of 2 atanh(s), 2/(1 - s^2): taking it as 2 sl alone
-     * would leave 2 sl s^2 ~ 2^-57 relative, harmless for log but not for pow */
-    double t = e + (k*VM_LN2_2 + (2.0*sl*(1.0 + z) + s*z*p));
-    double h = hs + t;
-    *lo = t - (h - hs);
-    return h;
+    return p;
 }
 
-/* log: < 1 ulp on the whole range, subnormals included.  log(+-0) = -Inf, log(x < 0) = NaN,
- * log(+Inf) = +Inf, log(NaN) = NaN, log(1) = +0. */
+/* log: k L1 + 2s + (k L2 + s^3 L), s a plain quotient (its rounding is the main error
+ * term).  log(+-0) = -Inf, log(x < 0) = NaN, log(+Inf) = +Inf, log(NaN) = NaN, log(1) = +0. */
 static inline double vm_log(double x)
 {
-    double lo;
-    double h = vm_log_dd_(x, &lo);
+    double f, d, dl;
+    double k = vm_log_reduce_(x, &f, &d, &dl);
+    double s = f/d;
+    double z = s*s;
+    double h = k*VM_LN2_1 + (2.0*s + (k*VM_LN2_2 + s*z*vm_log_poly_(z)));
     double r = x == 0.0 ? -HUGE_VAL : h;
     r = x < 0.0 ? (double)NAN : r;
     r = x == HUGE_VAL ? HUGE_VAL : r;
@@ -475,22 +472,53 @@ static inline double vm_log(double x)
 
 /* ---- pow ---------------------------------------------------------------------------------- */
 
+/* the high 26 bits of a's significand (a - the result is exact, <= 27 bits): a split for
+ * exact products that costs one bit operation */
+static inline double vm_hi26_(double a) { return vm_double_(vm_bits_(a) & 0xfffffffff8000000u); }
+
+/*
+ * log x = hi + lo to ~2^-59 relative, for positive finite x (other inputs: garbage).  As
+ * vm_log, with the quotient s corrected: sl = (f - s d)/d, the residual formed exactly from
+ * 26-bit halves of s and d; sl enters through the derivative of 2 atanh(s), 2/(1 - s^2).
+ * k L1 + 2s is split into head and tail by a fast two-sum (|k L1| >= |2s| unless k = 0).
+ */
+static inline double vm_log_dd_(double x, double *lo)
+{
+    double f, d, dl;
+    double k = vm_log_reduce_(x, &f, &d, &dl);
+    double id = 1.0/d;
+    double s = f*id;
+    double sh = vm_hi26_(s), st = s - sh;
+    double dh = vm_hi26_(d), dt = d - dh;
+    double res = (((f - sh*dh) - sh*dt) - st*dh) - st*dt;
+    double sl = (res - s*dl)*id;
+    double z = s*s;
+    double kh = k*VM_LN2_1;
+    double hs = kh + 2.0*s;
+    double e = 2.0*s - (hs - kh);
+    double t = e + (k*VM_LN2_2 + (2.0*sl*(1.0 + z) + s*z*vm_log_poly_(z)));
+    double h = hs + t;
+    *lo = t - (h - hs);
+    return h;
+}
+
 /*
  * pow(x, y) = exp(y log x) for x >= 0, with log x as a double-double and y log x formed
- * by Dekker's product, so the error grows only with |y log x| (the absolute error of the
- * exponent is ~|y log x| 2^-60).  Measured bound: see the test's table and the summary at
- * the top of this file.  Special values as C99 for x >= 0: pow(x, +-0) = 1 (even for NaN
- * x), pow(1, y) = 1 (even for NaN y), pow(0, y > 0) = +0, pow(0, y < 0) = +Inf,
- * pow(+Inf, y) = +Inf / +0, pow(x, +-Inf) = +Inf / +0 by |x| against 1; x < 0 gives NaN
- * (outside the domain: mfmc never raises a negative number to a power).
+ * exactly from 26-bit halves, so the error grows only with |y log x| (the absolute error
+ * of the exponent is ~|y log x| 2^-59).  Measured bound: see the summary at the top of this
+ * file.  Special values as C99 for x >= 0: pow(x, +-0) = 1 (even for NaN x), pow(1, y) = 1
+ * (even for NaN y), pow(0, y > 0) = +0, pow(0, y < 0) = +Inf, pow(+Inf, y) = +Inf / +0,
+ * pow(x, +-Inf) = +Inf / +0 by |x| against 1; x < 0 gives NaN (outside the domain: mfmc
+ * never raises a negative number to a power).
  */
 static inline double vm_pow(double x, double y)
 {
     double ll;
     double lh = vm_log_dd_(x, &ll);
-    double zl;
-    double zh = vm_two_prod_(y, lh, &zl);
-    zl = zl + y*ll;
+    double yh = vm_hi26_(y), yt = y - yh;
+    double ph = vm_hi26_(lh), pt = lh - ph;
+    double zh = y*lh;
+    double zl = ((((yh*ph - zh) + yh*pt) + yt*ph) + yt*pt) + y*ll;
     /* x = 0, Inf, NaN or < 0, y = +-Inf or NaN, or |y log x| beyond exp's range: the plain
      * product with log's special values (0*Inf cases are replaced below) */
     int plain = !(vm_fabs_(zh) < 1000.0) || !(x > 0.0) || x == HUGE_VAL;
@@ -504,17 +532,22 @@ static inline double vm_pow(double x, double y)
 }
 
 /*
- * cbrt(x) = sign(x) |x|^(1/3): the cube root from the double-double log and exp of vm_pow
- * (1/3 rounded costs |log x| 2^-54 relative), then one Newton step on y^3 = |x|, which
- * removes that and leaves about 1 ulp.  cbrt(+-0) = +-0, cbrt(+-Inf) = +-Inf, NaN -> NaN.
+ * cbrt(x) = sign(x) |x|^(1/3): the cube root from vm_pow (1/3 rounded costs |log x| 2^-54
+ * relative), then one Newton step on y^3 = |x|, which removes that and leaves about 1 ulp.
+ * |x| beyond 2^+-1020 is scaled by 2^-+54 first (and the root by 2^-+18 after), so that
+ * y^3 in the Newton step neither overflows nor loses bits as a subnormal.
+ * cbrt(+-0) = +-0, cbrt(+-Inf) = +-Inf, NaN -> NaN.
  */
 static inline double vm_cbrt(double x)
 {
     double a = vm_fabs_(x);
-    double y = vm_pow(a, 1.0/3.0);
+    int big = a > 0x1p1020, small = a < 0x1p-1020;
+    double as = big ? a*0x1p-54 : small ? a*0x1p54 : a;
+    double y = vm_pow(as, 1.0/3.0);
     int regular = a > 0.0 && a < HUGE_VAL;  /* false for 0, Inf and NaN */
     double ys = regular ? y : 1.0;          /* keeps the Newton step finite */
-    double yn = ys - (ys*ys*ys - a)/(3.0*ys*ys);
+    double yn = ys - (ys*ys*ys - as)/(3.0*ys*ys);
+    yn = big ? yn*0x1p18 : small ? yn*0x1p-18 : yn;
     double r = regular ? yn : (a == 0.0 ? 0.0 : a);
     return vm_double_(vm_bits_(r) | (vm_bits_(x) & VM_SIGN_));
 }

@@ -13,7 +13,7 @@
  * and the error of the rounded polynomial is measured again on the grid.
  *
  * Split constants: pi/2 is taken from a 232-bit hexadecimal expansion (checked against
- * the 113-bit M_PIq here) and cut into 33/33/33/53-bit parts for the Cody-Waite reduction;
+ * the 113-bit M_PIq here) and cut into 33/33/53-bit parts for the Cody-Waite reduction;
  * ln 2 is cut into a 42-bit head and a double tail.
  */
 #include <quadmath.h>
@@ -234,12 +234,12 @@ int main(void)
         fprintf(stderr, "pi digits disagree with M_PIq\n");
         return 1;
     }
-    printf("/* Cody-Waite split of pi/2: 33 + 33 + 33 bits (k*C1..3 exact for |k| < 2^20) + 53 bits */\n");
+    printf("/* Cody-Waite split of pi/2: 33 + 33 bits (m*C1, m*C2 exact for |m| < 2^20) + 53 bits */\n");
     pr("VM_PIO2_1", (double)pi2_bits(0, 33));
     pr("VM_PIO2_2", (double)pi2_bits(33, 66));
-    pr("VM_PIO2_3", (double)pi2_bits(66, 99));
-    pr("VM_PIO2_4", (double)pi2_bits(99, 152));
+    pr("VM_PIO2_3", (double)(pi2_bits(66, 160)));
     pr("VM_2OPI", (double)(2/M_PIq));
+    pr("VM_1OPI", (double)(1/M_PIq));
     printf("\n/* atan: values at the reduction points, head + tail */\n");
     split_hi_lo("VM_ATAN_HALF", atanq(0.5Q));
     split_hi_lo("VM_PIO4", M_PIq/4);
@@ -257,13 +257,15 @@ int main(void)
     const fit fits[] = {
         /* atan kernel: |t| <= 7/16 */
         {"ATAN", g_atan, w_atan, 0, (7.0Q/16)*(7.0Q/16), 10},
-        /* sin/cos: |r| <= pi/4 plus a margin for k rounded from a rounded x*2/pi */
-        {"SIN", g_sin, w_sin, 0, 0.7854Q*0.7854Q*1.0001Q, 6},
-        {"COS", g_cos, w_cos, 0, 0.7854Q*0.7854Q*1.0001Q, 6},
+        /* sincos, tan: |r| <= pi/4 plus a margin for k rounded from a rounded x*2/pi */
+        {"SIN", g_sin, w_sin, 0, 0.7854Q*0.7854Q*1.0001Q, 5},
+        {"COS", g_cos, w_cos, 0, 0.7854Q*0.7854Q*1.0001Q, 5},
+        /* sin, cos alone: |r| <= pi/2 (reduction by multiples of pi, or odd multiples of pi/2) */
+        {"SINW", g_sin, w_sin, 0, 1.5709Q*1.5709Q, 7},
         /* exp: |r| <= ln2/2 plus margin */
-        {"EXP", g_exp, w_exp, -0.3466Q*1.0001Q, 0.3466Q*1.0001Q, 10},
+        {"EXP", g_exp, w_exp, -0.3466Q*1.0001Q, 0.3466Q*1.0001Q, 9},
         /* log: |s| <= (sqrt2-1)/(sqrt2+1) = 0.1716 */
-        {"LOG", g_log, w_log, 0, 0.17158Q*0.17158Q*1.0001Q, 7},
+        {"LOG", g_log, w_log, 0, 0.17158Q*0.17158Q*1.0001Q, 6},
     };
     int only = -1;
     for (size_t i = 0; i < sizeof fits/sizeof fits[0]; i++)
