@@ -78,6 +78,24 @@ static void transfer_to_c(mfmc_result *r, double gamma, double radius)
     r->r_transfer = radius;
 }
 
+/* The MF 5.2/6.x input of one point. */
+static void mf6_input(const mfmc_setup *s, double fz, double kappa, double alpha,
+                      double gamma, double vx, double phit, double pressure, double omega,
+                      int has_omega, mfmc_mf_input *in)
+{
+    memset(in, 0, sizeof *in);
+    in->fz = fz;
+    in->kappa = kappa;
+    in->alpha = alpha;
+    in->gamma = gamma;
+    in->vx = vx;
+    in->phit = phit;
+    in->pressure = pressure;
+    in->omega = omega;
+    in->has_omega = has_omega;
+    in->use_mode = s->use_mode;
+}
+
 /* The Magic Formula part of one point, for either family: fills the W forces fx, fy, mx,
  * the MF aligning moment (into *mz_mf) and, for MF 5.2/6.x, the MF rolling resistance
  * (into *my_mf), plus the MF outputs (t, mu, stiffnesses, relaxation lengths). */
@@ -110,18 +128,8 @@ static int magic_formula(mfmc_tyre *t, const mfmc_setup *s, double fz, double ka
         mfmc_mf_input in;
         mfmc_result m;
         int st;
-        memset(&in, 0, sizeof in);
+        mf6_input(s, fz, kappa, alpha, gamma, vx, phit, pressure, omega, has_omega, &in);
         memset(&m, 0, sizeof m);
-        in.fz = fz;
-        in.kappa = kappa;
-        in.alpha = alpha;
-        in.gamma = gamma;
-        in.vx = vx;
-        in.phit = phit;
-        in.pressure = pressure;
-        in.omega = omega;
-        in.has_omega = has_omega;
-        in.use_mode = s->use_mode;
         st = mfmc_mf6_eval(&t->mf6, &t->p, t->family, &in, &m);
         if (st != MFMC_OK && st != MFMC_WARNING)
             return mfmc_fail(t, st, "MF %d evaluation failed", t->family);
@@ -328,20 +336,30 @@ static int finite_wheel(const mfmc_wheel_input *in)
 }
 
 /* Relaxation lengths at (fz, gamma): they do not depend on the slips in either family,
- * so one evaluation at zero slip gives those of the point. */
+ * so they are those of the Magic Formula at zero slip, computed without the rest of it:
+ * RX-3 / RX-4 (MF 5.2/6.x, mfmc_mf6_relaxation) or sigma_alpha = Ky (c1 + c2 V + c3 V^2),
+ * sigma_kappa (motorcycle form, mfmc_mc_relaxation); the same doubles as a full pass. */
 static void relaxation_lengths(mfmc_tyre *t, const mfmc_setup *s, double fz, double gamma,
                                double vx, double pressure, double *sk, double *sa)
 {
-    mfmc_result r;
-    double mz, my;
-    memset(&r, 0, sizeof r);
-    if (fz > 0.0)
-        magic_formula(t, s, fz, 0.0, 0.0, gamma, vx, 0.0, pressure, 0.0, 0, &r, &mz, &my);
-    else
-        r.sigmax = r.sigmay = 0.0;
+    double sx = 0.0, sy = 0.0;
+    if (fz > 0.0) {
+        if (t->family == MFMC_FAMILY_MC) {
+            mfmc_mc_relaxation(&t->mc, fz, gamma, vx, &sx, &sy);
+        } else {
+            mfmc_mf_input in;
+            int cst;
+            mf6_input(s, fz, 0.0, 0.0, gamma, vx, 0.0, pressure, 0.0, 0, &in);
+            cst = mfmc_mf6_check(t->family, &in);
+            if (cst == MFMC_OK)
+                (void)mfmc_mf6_relaxation(&t->mf6, &t->p, t->family, &in, &sx, &sy);
+            else
+                (void)mfmc_fail(t, cst, "MF %d evaluation failed", t->family);
+        }
+    }
     /* a floor keeps A.23-A.24 well posed at lift-off and for stiff property sets */
-    *sk = r.sigmax > 1e-4 ? r.sigmax : 1e-4;
-    *sa = r.sigmay > 1e-4 ? r.sigmay : 1e-4;
+    *sk = sx > 1e-4 ? sx : 1e-4;
+    *sa = sy > 1e-4 ? sy : 1e-4;
 }
 
 int mfmc_eval_wheel(mfmc_tyre *t, const mfmc_options *opt, const mfmc_wheel_input *in,
@@ -380,16 +398,23 @@ int mfmc_eval_wheel(mfmc_tyre *t, const mfmc_options *opt, const mfmc_wheel_inpu
          * without them (a single fixed-point step) */
         double fx = 0.0, fyv = 0.0;
         if (t->p.Q_FCX != 0.0 || t->p.Q_FCY != 0.0) {
-            mfmc_result tmp;
+            /* only the forces: FXC-8 / FYC-11 (mfmc_mf6_eval_forces) or the motorcycle
+             * form's Gxa Fx0, Gyk Fy0 (mfmc_mc_forces_only), as the full pass gives them */
             mfmc_slip s0;
-            double mz, my;
             double re0 = mfmc_rolling_radius(g, &t->p, improved, gamma, c.rho, c.reo);
-            memset(&tmp, 0, sizeof tmp);
             mfmc_slip_steady(in->vx, vy, in->omega, re0, vlow, &s0);
-            if (magic_formula(t, &s, fz, s0.kappa, s0.alpha, gamma, in->vx, phit,
-                              in->pressure, in->omega, 2, &tmp, &mz, &my) <= MFMC_WARNING) {
-                fx = tmp.fx;
-                fyv = tmp.fy;
+            if (t->family == MFMC_FAMILY_MC) {
+                mfmc_mc_forces_only(&t->mc, fz, s0.kappa, s0.alpha, gamma, &fx, &fyv);
+            } else {
+                mfmc_mf_input mi;
+                int cst;
+                mf6_input(&s, fz, s0.kappa, s0.alpha, gamma, in->vx, phit, in->pressure,
+                          in->omega, 2, &mi);
+                cst = mfmc_mf6_check(t->family, &mi);
+                if (cst == MFMC_OK)
+                    (void)mfmc_mf6_eval_forces(&t->mf6, &t->p, t->family, &mi, &fx, &fyv);
+                else
+                    (void)mfmc_fail(t, cst, "MF %d evaluation failed", t->family);
             }
         }
         {

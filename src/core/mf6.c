@@ -110,11 +110,10 @@ MFMC_MF6_FN double mfmc_mf6_re_defl(const mfmc_params *p, const mfmc_mf6_point *
     return (p->FNOMIN / pt->czp) * (p->DREFF * vm_atan(p->BREFF * f) + p->FREFF * f);
 }
 
-MFMC_MF6_FN void mfmc_mf6_point_init(const mfmc_mf6_const *c, const mfmc_params *p, int family,
-                         const mfmc_mf_input *in, mfmc_mf6_point *pt)
+MFMC_MF6_FN void mfmc_mf6_point_loads(const mfmc_mf6_const *c, const mfmc_params *p,
+                                      int family, const mfmc_mf_input *in,
+                                      mfmc_mf6_point *pt)
 {
-    const double vx = in->vx;
-    const double vxlow = p->VXLOW;
     const int um = in->use_mode;
 
     pt->family = family;
@@ -122,22 +121,54 @@ MFMC_MF6_FN void mfmc_mf6_point_init(const mfmc_mf6_const *c, const mfmc_params 
     pt->star = (um / 10) % 10 == 2;
     pt->turnslip = !MFMC_MF6_VECTOR && um % 10 == 2; /* the batch kernel has none */
 
-    /* IN-1 ... IN-3 */
+    /* IN-1, IN-2 */
     pt->fz_u = in->fz < 0.0 ? 0.0 : in->fz;
     pt->p = in->pressure != 0.0 ? in->pressure : p->INFLPRES;
+    pt->gamma_in = in->gamma;
+    pt->fz = pt->fz_u;
+    pt->gamma = in->gamma;
+    pt->fz_lo = pt->fz_u;
+    pt->clipped = 0;
+    if (pt->limits) {
+        /* IN-10: camber, load and pressure (alpha and kappa: mfmc_mf6_point_init) */
+        pt->gamma = clip(pt->gamma, p->CAMMIN, p->CAMMAX, &pt->clipped);
+        if (pt->fz > p->FZMAX) {
+            pt->fz = p->FZMAX;
+            pt->clipped = 1;
+        }
+        pt->fz_lo = pt->fz < p->FZMIN ? p->FZMIN : pt->fz;
+        pt->p = clip(pt->p, p->PRESMIN, p->PRESMAX, &pt->clipped);
+    }
+    pt->dpi = (pt->p - p->NOMPRES) * c->inv_p0;           /* IN-13, BA-3 */
+    pt->dfz = (pt->fz - c->fz0s) * c->inv_fz0s;           /* BA-2 */
+    /* MZ0-1 */
+    pt->fz_m = pt->limits ? (pt->fz <= 0.0 ? 0.0 : pt->fz_lo) : pt->fz;
+    /* BA-4: gamma* */
+    pt->gs = pt->star ? vm_sin(pt->gamma) : pt->gamma;
+    /* TS-*: without turn slip every zeta is 1 (mfmc_mf6_point_init sets them with it) */
+    pt->zeta0 = pt->zeta1 = pt->zeta2 = pt->zeta3 = pt->zeta5 = pt->zeta6 = 1.0;
+    pt->shyp = 0.0;
+    pt->phi = 0.0;
+    pt->eps_gamma = 0.0;
+    pt->kya0 = 0.0;
+}
+
+MFMC_MF6_FN void mfmc_mf6_point_init(const mfmc_mf6_const *c, const mfmc_params *p, int family,
+                         const mfmc_mf_input *in, mfmc_mf6_point *pt)
+{
+    const double vx = in->vx;
+    const double vxlow = p->VXLOW;
+
+    /* IN-1 ... IN-3, IN-10 and IN-13 of the load, pressure and camber; BA-2, BA-3 */
+    mfmc_mf6_point_loads(c, p, family, in, pt);
     pt->kappa_in = in->kappa;
     pt->alpha_in = in->alpha;
-    pt->gamma_in = in->gamma;
     pt->vx = vx;
-    pt->fz = pt->fz_u;
     pt->kappa = in->kappa;
     pt->alpha = in->alpha;
-    pt->gamma = in->gamma;
     pt->phit = in->phit;
     pt->kappa_out = in->kappa;
-    pt->fz_lo = pt->fz_u;
     pt->low = 0;
-    pt->clipped = 0;
     pt->ws = 1.0;
     pt->wl = 1.0;
     pt->re_unconverged = 0;
@@ -165,22 +196,11 @@ MFMC_MF6_FN void mfmc_mf6_point_init(const mfmc_mf6_const *c, const mfmc_params 
             pt->alpha = in->alpha * s / vxlow;
         if (pt->low)                                      /* IN-9 */
             pt->kappa = in->kappa * pt->wl;
-        /* IN-10 */
+        /* IN-10 (gamma, Fz, p: mfmc_mf6_point_loads) */
         pt->alpha = clip(pt->alpha, p->ALPMIN, p->ALPMAX, &pt->clipped);
-        pt->gamma = clip(pt->gamma, p->CAMMIN, p->CAMMAX, &pt->clipped);
-        if (pt->fz > p->FZMAX) {
-            pt->fz = p->FZMAX;
-            pt->clipped = 1;
-        }
-        pt->fz_lo = pt->fz < p->FZMIN ? p->FZMIN : pt->fz;
-        pt->p = clip(pt->p, p->PRESMIN, p->PRESMAX, &pt->clipped);
         pt->kappa = clip(pt->kappa, p->KPUMIN, p->KPUMAX, &pt->clipped);
     }
     pt->alpha_out = vx == 0.0 ? 0.0 : in->alpha;          /* IN-12 */
-    pt->dpi = (pt->p - p->NOMPRES) * c->inv_p0;           /* IN-13, BA-3 */
-    pt->dfz = (pt->fz - c->fz0s) * c->inv_fz0s;           /* BA-2 */
-    /* MZ0-1 */
-    pt->fz_m = pt->limits ? (pt->fz <= 0.0 ? 0.0 : pt->fz_lo) : pt->fz;
 
     /* RE-1, and IN-14 with RE-4 / RE-5 */
     pt->czp = p->VERTICAL_STIFFNESS * (1.0 + p->PFZ1 * pt->dpi);
@@ -228,15 +248,9 @@ MFMC_MF6_FN void mfmc_mf6_point_init(const mfmc_mf6_const *c, const mfmc_params 
         }
     }
 
-    /* BA-4: alpha*, gamma* */
+    /* BA-4: alpha* (gamma*: mfmc_mf6_point_loads) */
     pt->tan_alpha = (pt->limits && pt->alpha == in->alpha) ? tan_raw : vm_tan(pt->alpha);
-    if (pt->star) {
-        pt->as = pt->tan_alpha * pt->sgn_vx;
-        pt->gs = vm_sin(pt->gamma);
-    } else {
-        pt->as = pt->alpha;
-        pt->gs = pt->gamma;
-    }
+    pt->as = pt->star ? pt->tan_alpha * pt->sgn_vx : pt->alpha;
     /* BA-5 ... BA-7: cos(alpha') = Vx / Vc', Vc' = Vc + 1e-6 (the cos(acos(.)) of MFeval
      * differs from the argument by an ulp only). */
     {
@@ -246,11 +260,6 @@ MFMC_MF6_FN void mfmc_mf6_point_init(const mfmc_mf6_const *c, const mfmc_params 
     }
 
     /* TS-1 ... TS-5: the spin phi (only with turn slip) */
-    pt->zeta0 = pt->zeta1 = pt->zeta2 = pt->zeta3 = pt->zeta5 = pt->zeta6 = 1.0;
-    pt->shyp = 0.0;
-    pt->phi = 0.0;
-    pt->eps_gamma = 0.0;
-    pt->kya0 = 0.0;
     if (pt->turnslip) {
         double ta = pt->tan_alpha * fabs(vx);
         double v = sqrt(vx * vx + ta * ta);                                   /* TS-2 */
@@ -272,6 +281,66 @@ MFMC_MF6_LOCAL double finite_or_zero(double x, int *bad)
     return 0.0;
 }
 
+MFMC_MF6_FN void mfmc_mf6_forces(const mfmc_mf6_const *c, const mfmc_params *p,
+                                  const mfmc_mf6_point *pt, mfmc_mf6_fx0_out *fx0,
+                                  mfmc_mf6_fy0_out *fy0, double *gxa, double *gyk,
+                                  double *svyk, double *fx, double *fy)
+{
+    /* §3 pure slip */
+    mfmc_mf6_fx0(c, p, pt, fx0);
+    mfmc_mf6_fy0(c, p, pt, pt->gs, fy0);
+    /* §4.1, §4.2 combined forces */
+    *gxa = mfmc_mf6_gxa(p, pt);
+    *fx = *gxa * fx0->fx0;                                        /* FXC-8 */
+    *gyk = mfmc_mf6_gyk(p, pt, fy0->muy, svyk);
+    *fy = *gyk * fy0->fy0 + *svyk;                                /* FYC-11 */
+}
+
+MFMC_MF6_FN int mfmc_mf6_eval_forces(const mfmc_mf6_const *c, const mfmc_params *p,
+                                     int family, const mfmc_mf_input *in, double *fx,
+                                     double *fy)
+{
+    mfmc_mf6_point pt;
+    mfmc_mf6_fx0_out fx0;
+    mfmc_mf6_fy0_out fy0;
+    double gxa, gyk, svyk, x, y;
+    int bad = 0;
+
+    mfmc_mf6_point_init(c, p, family, in, &pt);
+    mfmc_mf6_forces(c, p, &pt, &fx0, &fy0, &gxa, &gyk, &svyk, &x, &y);
+    /* §10: as mfmc_mf6_eval_point stores them */
+    *fx = finite_or_zero(x, &bad);
+    *fy = finite_or_zero(y, &bad);
+    return bad ? MFMC_WARNING : MFMC_OK;
+}
+
+MFMC_MF6_FN int mfmc_mf6_relaxation(const mfmc_mf6_const *c, const mfmc_params *p,
+                                    int family, const mfmc_mf_input *in, double *sigmax,
+                                    double *sigmay)
+{
+    mfmc_mf6_point pt;
+    double kxk = 0.0, kya = 0.0, cx, cy, sx, sy;
+    int bad = 0;
+
+    /* Kxk and Kya depend on the spin only through turn slip's zeta3 (TS-5, TS-10, TS-11,
+     * FY0-1), which needs the whole point (RE-4 omega, phi); otherwise the load, pressure
+     * and camber processing is all RX-3 / RX-4 use */
+    if (in->use_mode % 10 == 2)
+        mfmc_mf6_point_init(c, p, family, in, &pt);
+    else
+        mfmc_mf6_point_loads(c, p, family, in, &pt);
+    if (family != MFMC_FAMILY_MF52) {
+        /* RX-3 needs them; RX-4 (MF 5.2) does not */
+        kxk = mfmc_mf6_kxk(p, &pt);                               /* FX0-4 */
+        kya = mfmc_mf6_kya(c, p, &pt, pt.gs);                     /* FY0-1 */
+    }
+    mfmc_mf6_relax(c, p, &pt, kxk, kya, &cx, &cy, &sx, &sy);      /* RX-1 ... RX-4 */
+    /* §10: as mfmc_mf6_eval_point stores them */
+    *sigmax = finite_or_zero(sx, &bad);
+    *sigmay = finite_or_zero(sy, &bad);
+    return bad ? MFMC_WARNING : MFMC_OK;
+}
+
 MFMC_MF6_FN int mfmc_mf6_eval_point(const mfmc_mf6_const *c, const mfmc_params *p, int family,
                                      const mfmc_mf_input *in, mfmc_result *out)
 {
@@ -286,16 +355,10 @@ MFMC_MF6_FN int mfmc_mf6_eval_point(const mfmc_mf6_const *c, const mfmc_params *
 
     mfmc_mf6_point_init(c, p, family, in, &pt);
 
-    /* §3 pure slip */
-    mfmc_mf6_fx0(c, p, &pt, &fx0);
-    mfmc_mf6_fy0(c, p, &pt, pt.gs, &fy0);
+    /* §3.1, §3.2 pure slip and §4.1, §4.2 combined forces (FXC-8, FYC-11) */
+    mfmc_mf6_forces(c, p, &pt, &fx0, &fy0, &gxa, &gyk, &svyk, &fx, &fy);
+    /* §3.3 */
     mfmc_mf6_mz0(c, p, &pt, &fy0, &mz0);
-
-    /* §4.1, §4.2 combined forces */
-    gxa = mfmc_mf6_gxa(p, &pt);
-    fx = gxa * fx0.fx0;                                           /* FXC-8 */
-    gyk = mfmc_mf6_gyk(p, &pt, fy0.muy, &svyk);
-    fy = gyk * fy0.fy0 + svyk;                                    /* FYC-11 */
 
     /* §6, §7 */
     mx = mfmc_mf6_mx(c, p, &pt, fy);

@@ -139,6 +139,21 @@ MFMC_MF6_FN int mfmc_mf6_check(int family, const mfmc_mf_input *in);
 MFMC_MF6_FN int mfmc_mf6_eval_point(const mfmc_mf6_const *c, const mfmc_params *p, int family,
                                     const mfmc_mf_input *in, mfmc_result *out);
 
+/* The cheap entries of the wheel level (evaluate.c), each at a checked point and giving
+ * exactly the doubles mfmc_mf6_eval_point stores for the same input:
+ *   mfmc_mf6_eval_forces: out->fx, out->fy (FXC-8, FYC-11): point init, Fx0, Fy0, Gxa, Gyk
+ *   (mfmc_mf6_forces), nothing of Mz, Mx, My, the vertical or the patch;
+ *   mfmc_mf6_relaxation: out->sigmax, out->sigmay (RX-3 from Kxk (FX0-4) and Kya (FY0-1),
+ *   RX-4 for MF 5.2) from the load, pressure and camber processing alone
+ *   (mfmc_mf6_point_loads; the whole point init with turn slip, whose zeta3 needs the spin).
+ * Both return MFMC_OK, or MFMC_WARNING when a non-finite value was replaced by 0. */
+MFMC_MF6_FN int mfmc_mf6_eval_forces(const mfmc_mf6_const *c, const mfmc_params *p,
+                                     int family, const mfmc_mf_input *in, double *fx,
+                                     double *fy);
+MFMC_MF6_FN int mfmc_mf6_relaxation(const mfmc_mf6_const *c, const mfmc_params *p,
+                                    int family, const mfmc_mf_input *in, double *sigmax,
+                                    double *sigmay);
+
 /* The standard model's steady state at a checked point (standard.c): mfmc_mf6_eval_point,
  * then the T moments and the transfer to C with Rl; *r is cleared first.  Returns as
  * mfmc_mf6_eval_point. */
@@ -198,6 +213,14 @@ void mfmc_mf6_steady_block(const mfmc_mf6_const *c, const mfmc_params *p, int fa
 MFMC_MF6_FN void mfmc_mf6_point_init(const mfmc_mf6_const *c, const mfmc_params *p, int family,
                          const mfmc_mf_input *in, mfmc_mf6_point *pt);
 
+/* The part of mfmc_mf6_point_init that depends on the load, pressure and camber only:
+ * family and use-mode flags, IN-1, IN-2, IN-10 of Fz, gamma and p, IN-13, BA-2, BA-3,
+ * MZ0-1's load, BA-4's gamma*, and every zeta = 1 (no turn slip).  The other fields of
+ * *pt are not set. */
+MFMC_MF6_FN void mfmc_mf6_point_loads(const mfmc_mf6_const *c, const mfmc_params *p,
+                                      int family, const mfmc_mf_input *in,
+                                      mfmc_mf6_point *pt);
+
 /* RE-2, RE-3: Romega and Re at the spin omega (pt->czp, pt->fz_u set). */
 MFMC_MF6_FN double mfmc_mf6_romega(const mfmc_params *p, const mfmc_mf6_const *c, double omega);
 MFMC_MF6_FN double mfmc_mf6_re(const mfmc_params *p, const mfmc_mf6_point *pt, double romega);
@@ -206,6 +229,12 @@ MFMC_MF6_FN double mfmc_mf6_re_defl(const mfmc_params *p, const mfmc_mf6_point *
 
 /* TS-6 ... TS-14: the turn-slip factors that do not depend on gamma* (needs pt->phi). */
 MFMC_MF6_FN void mfmc_mf6_turnslip(const mfmc_mf6_const *c, const mfmc_params *p, mfmc_mf6_point *pt);
+
+/* FX0-4 Kxk (needs pt->fz, dfz, dpi) and FY0-1 Kya at camber gs (pt->fz, dpi, zeta3):
+ * the slip stiffnesses, used by Fx0 / Fy0 and by the relaxation lengths (RX-3). */
+MFMC_MF6_FN double mfmc_mf6_kxk(const mfmc_params *p, const mfmc_mf6_point *pt);
+MFMC_MF6_FN double mfmc_mf6_kya(const mfmc_mf6_const *c, const mfmc_params *p,
+                                const mfmc_mf6_point *pt, double gs);
 
 /* §3.1 Fx0 (FX0-1 ... FX0-12). */
 MFMC_MF6_FN void mfmc_mf6_fx0(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
@@ -218,6 +247,13 @@ MFMC_MF6_FN void mfmc_mf6_fy0(const mfmc_mf6_const *c, const mfmc_params *p, con
 /* §3.3 Mz0 coefficients from the main Fy0 call. */
 MFMC_MF6_FN void mfmc_mf6_mz0(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
                   const mfmc_mf6_fy0_out *fy0, mfmc_mf6_mz0_out *o);
+
+/* §3.1, §3.2 (Fy0 at pt->gs) and §4.1, §4.2: the combined forces Fx = Gxa Fx0 (FXC-8)
+ * and Fy = Gyk Fy0 + SVyk (FYC-11), with the stage outputs they come from. */
+MFMC_MF6_FN void mfmc_mf6_forces(const mfmc_mf6_const *c, const mfmc_params *p,
+                                 const mfmc_mf6_point *pt, mfmc_mf6_fx0_out *fx0,
+                                 mfmc_mf6_fy0_out *fy0, double *gxa, double *gyk,
+                                 double *svyk, double *fx, double *fy);
 
 /* FXC-1 ... FXC-7: Gxa;  FYC-1 ... FYC-9: Gyk and SVyk (after FYC-10). */
 MFMC_MF6_FN double mfmc_mf6_gxa(const mfmc_params *p, const mfmc_mf6_point *pt);

@@ -90,6 +90,25 @@ MFMC_MF6_FN void mfmc_mf6_turnslip(const mfmc_mf6_const *c, const mfmc_params *p
     pt->zeta6 = mfmc_mf6_cos_atan(p->QBRP1 * r0 * phi);
 }
 
+MFMC_MF6_FN double mfmc_mf6_kxk(const mfmc_params *p, const mfmc_mf6_point *pt)
+{
+    const double fz = pt->fz, dfz = pt->dfz, dpi = pt->dpi;
+    return fz * (p->PKX1 + p->PKX2 * dfz) * vm_exp(p->PKX3 * dfz) *
+           (1.0 + p->PPX1 * dpi + p->PPX2 * dpi * dpi) * p->LKX;             /* FX0-4 */
+}
+
+MFMC_MF6_FN double mfmc_mf6_kya(const mfmc_mf6_const *c, const mfmc_params *p,
+                                const mfmc_mf6_point *pt, double gs)
+{
+    const double fz = pt->fz, dpi = pt->dpi;
+    const double gs2 = gs * gs;
+    /* FY0-1 */
+    return p->PKY1 * c->fz0s * (1.0 + p->PPY1 * dpi) * (1.0 - p->PKY3 * fabs(gs)) *
+           vm_sin(p->PKY4 * vm_atan((fz * c->inv_fz0s) /
+                              ((p->PKY2 + p->PKY5 * gs2) * (1.0 + p->PPY2 * dpi)))) *
+           pt->zeta3 * p->LKY;
+}
+
 MFMC_MF6_FN void mfmc_mf6_fx0(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
                   mfmc_mf6_fx0_out *o)
 {
@@ -103,8 +122,7 @@ MFMC_MF6_FN void mfmc_mf6_fx0(const mfmc_mf6_const *c, const mfmc_params *p, con
     if (fz == 0.0)
         o->mux = 0.0;
     o->dx = o->mux * fz * pt->zeta1;                                         /* FX0-3 */
-    o->kxk = fz * (p->PKX1 + p->PKX2 * dfz) * vm_exp(p->PKX3 * dfz) *
-             (1.0 + p->PPX1 * dpi + p->PPX2 * dpi * dpi) * p->LKX;           /* FX0-4 */
+    o->kxk = mfmc_mf6_kxk(p, pt);                                            /* FX0-4 */
     o->bx = o->kxk / (o->cx * o->dx + MF6_EPS * mfmc_mf6_sgnp(o->dx));                /* FX0-5 */
     o->shx = (p->PHX1 + p->PHX2 * dfz) * p->LHX;                             /* FX0-6 */
     o->svx = fz * (p->PVX1 + p->PVX2 * dfz) * p->LVX * p->LMUX * pt->zeta1;  /* FX0-7 */
@@ -129,11 +147,7 @@ MFMC_MF6_FN void mfmc_mf6_fy0(const mfmc_mf6_const *c, const mfmc_params *p, con
     const double gs2 = gs * gs;
     double kyap, ay;
 
-    /* FY0-1 */
-    o->kya = p->PKY1 * c->fz0s * (1.0 + p->PPY1 * dpi) * (1.0 - p->PKY3 * fabs(gs)) *
-             vm_sin(p->PKY4 * vm_atan((fz * c->inv_fz0s) /
-                                ((p->PKY2 + p->PKY5 * gs2) * (1.0 + p->PPY2 * dpi)))) *
-             pt->zeta3 * p->LKY;
+    o->kya = mfmc_mf6_kya(c, p, pt, gs);                                     /* FY0-1 */
     kyap = o->kya + MF6_EPS * mfmc_mf6_sgnp(o->kya);
     /* FY0-2 */
     o->svyg = fz * (p->PVY3 + p->PVY4 * dfz) * gs * p->LKYC * p->LMUY * pt->zeta2;

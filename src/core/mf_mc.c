@@ -233,67 +233,147 @@ int mfmc_mc_prepare(mfmc_mc_const *c, const mfmc_params *p, char *errbuf, size_t
     return MFMC_OK;
 }
 
-void mfmc_mc_eval(const mfmc_mc_const *c, const mfmc_params *p, double fz, double kappa,
-                  double alpha, double gamma, double vx, mfmc_mc_forces *out)
-{
-    double dfz, g2, ag, sk, sa;
-    double mux, kxn, bx, ex, fx0;
-    double muy0, muy, d3, kyn, by, ey, kgn, bg, fy0;
-    double ky0n, by0, fy00, ratio, rsq, cosa;
-    double bt, dt, et, t, shr, br, dr, mzr;
-    double bxa, gxa, byk, gyk, fx, fy, mz, poly;
+/* The pure-slip forces and the combined-slip weights of one (clamped) point. */
+typedef struct mc_slip {
+    double dfz, g2, ag, sa;
+    double mux, kxn, fx0;       /* A.16: Dx/Fz, Kx/Fz, Fx0 */
+    double muy0, ky0n, by0;     /* A.18: the gamma = 0 force Fy00 */
+    double fy00;
+    double muy, kyn, fy0;       /* A.17: Dy/Fz, Ky/Fz, Fy0 */
+    double gxa, gyk;            /* combined-slip weights */
+} mc_slip;
 
-    (void)p;
+/* The input limits of mfmc_mc_eval (mf_mc.h). */
+static void mc_limits(const mfmc_mc_const *c, double *fz, double *kappa, double *alpha,
+                      double *gamma)
+{
     /* Lift-off: evaluate at Fz = 0, where every force and moment is 0 and the friction
      * coefficients keep their limit, so the outputs are continuous through Fz = 0. */
-    fz = clampd(fz, 0.0, c->fz_max);
-    kappa = clampd(kappa, -SLIP_LIMIT, SLIP_LIMIT);
-    alpha = clampd(alpha, -SLIP_LIMIT, SLIP_LIMIT);
-    gamma = clampd(gamma, -HALF_PI, HALF_PI);
+    *fz = clampd(*fz, 0.0, c->fz_max);
+    *kappa = clampd(*kappa, -SLIP_LIMIT, SLIP_LIMIT);
+    *alpha = clampd(*alpha, -SLIP_LIMIT, SLIP_LIMIT);
+    *gamma = clampd(*gamma, -HALF_PI, HALF_PI);
+}
 
-    dfz = fz * c->inv_fz0 - 1.0;
-    g2 = gamma * gamma;
-    ag = fabs(gamma);
+/* Ky0 / Fz (A.18): the gamma = 0 cornering stiffness over the load. */
+static double ky0n_of(const mfmc_mc_const *c, double fz)
+{
+    return c->pky1 * sin_atan_over(c->pky2, fz * c->inv_fz0 / c->pky3) / c->pky3;
+}
+
+/* Ky / Fz (A.17) at gamma != 0:
+ * Ky = pKy1 Fz0 sin(pKy2 arctan(Fz / ((pKy3 + pKy4 g^2) Fz0))) / (1 + pKy5 g^2) */
+static double kyn_of(const mfmc_mc_const *c, double fz, double g2)
+{
+    double d3 = dsafe(c->pky3 + c->pky4 * g2);
+    return c->pky1 * sin_atan_over(c->pky2, fz * c->inv_fz0 / d3) / d3
+           / dsafe(1.0 + c->pky5 * g2);
+}
+
+/* sigma_alpha = Ky (c1 + c2 V + c3 V^2), kyn = Ky/Fz; a negative polynomial (not with the
+ * published sets) is taken as 0, a relaxation length cannot be negative. */
+static double sigma_alpha(const mfmc_mc_const *c, double kyn, double fz, double vx)
+{
+    double poly;
+    vx = clampd(fabs(vx), 0.0, 1e4);  /* keeps c3 V^2 finite for any finite input */
+    poly = c->c1 + (c->c2 + c->c3 * vx) * vx;
+    return kyn * fz * (poly > 0.0 ? poly : 0.0);
+}
+
+/* Pure slip (A.16-A.18) and the combined-slip weights at a clamped point.  with_fy00 = 0
+ * skips the gamma = 0 force Fy00 (and its Ky0, By0) where Fy0 does not need it, i.e. at
+ * gamma != 0: only the trail and Mzr use it there. */
+static void mc_slip_forces(const mfmc_mc_const *c, double fz, double kappa, double alpha,
+                           double gamma, int with_fy00, mc_slip *o)
+{
+    double sk, bx, ex, by, ey, kgn, bg, bxa, byk;
+
+    o->dfz = fz * c->inv_fz0 - 1.0;
+    o->g2 = gamma * gamma;
+    o->ag = fabs(gamma);
     sk = (kappa > 0.0) - (kappa < 0.0);
-    sa = (alpha > 0.0) - (alpha < 0.0);
+    o->sa = (alpha > 0.0) - (alpha < 0.0);
 
     /* ---- longitudinal, pure slip (A.16) ---- */
-    mux = c->pdx1 + c->pdx2 * dfz;                          /* Dx / Fz */
-    kxn = (c->pkx1 + c->pkx2 * dfz) * exp(c->pkx3 * dfz);   /* Kx / Fz */
-    bx = kxn / dsafe(c->cx * mux);                          /* Bx = Kx / (Cx Dx) */
-    ex = (c->pex1 + c->pex2 * dfz + c->pex3 * dfz * dfz) * (1.0 - c->pex4 * sk);
+    o->mux = c->pdx1 + c->pdx2 * o->dfz;                          /* Dx / Fz */
+    o->kxn = (c->pkx1 + c->pkx2 * o->dfz) * exp(c->pkx3 * o->dfz); /* Kx / Fz */
+    bx = o->kxn / dsafe(c->cx * o->mux);                          /* Bx = Kx / (Cx Dx) */
+    ex = (c->pex1 + c->pex2 * o->dfz + c->pex3 * o->dfz * o->dfz) * (1.0 - c->pex4 * sk);
     /* at kappa = 0 the sine form is exactly 0: skip its three calls (same result) */
-    fx0 = kappa != 0.0 ? mux * fz * sin(c->cx * atan(mf_arg(bx * kappa, ex))) : 0.0;
+    o->fx0 = kappa != 0.0 ? o->mux * fz * sin(c->cx * atan(mf_arg(bx * kappa, ex))) : 0.0;
 
     /* ---- the gamma = 0 lateral force the trail acts on (A.18) ---- */
-    muy0 = c->pdy1 * exp(c->pdy2 * dfz);                    /* Dy0 / Fz */
-    ky0n = c->pky1 * sin_atan_over(c->pky2, fz * c->inv_fz0 / c->pky3) / c->pky3; /* Ky0/Fz */
-    by0 = ky0n / dsafe(c->cy * muy0);
-    fy00 = muy0 * fz * sin(c->cy * atan(mf_arg(by0 * alpha, c->pey1)));
+    o->muy0 = c->pdy1 * exp(c->pdy2 * o->dfz);                    /* Dy0 / Fz */
+    o->ky0n = o->by0 = o->fy00 = 0.0;
+    if (with_fy00 || gamma == 0.0) {
+        o->ky0n = ky0n_of(c, fz);                                 /* Ky0 / Fz */
+        o->by0 = o->ky0n / dsafe(c->cy * o->muy0);
+        o->fy00 = o->muy0 * fz * sin(c->cy * atan(mf_arg(o->by0 * alpha, c->pey1)));
+    }
 
     /* ---- lateral, pure slip (A.17): camber arctan inside the sine ---- */
     if (gamma != 0.0) {
-        muy = muy0 / dsafe(1.0 + c->pdy3 * g2);             /* Dy / Fz */
-        /* Ky = pKy1 Fz0 sin(pKy2 arctan(Fz / ((pKy3 + pKy4 g^2) Fz0))) / (1 + pKy5 g^2) */
-        d3 = dsafe(c->pky3 + c->pky4 * g2);
-        kyn = c->pky1 * sin_atan_over(c->pky2, fz * c->inv_fz0 / d3) / d3
-              / dsafe(1.0 + c->pky5 * g2);                  /* Ky / Fz */
-        by = kyn / dsafe(c->cy * muy);
-        ey = c->pey1 + c->pey2 * g2 + c->pey4 * gamma * sa;
-        kgn = c->pky6 + c->pky7 * dfz;                      /* Kgamma / Fz */
-        bg = kgn / dsafe(c->cg * muy);
-        fy0 = muy * fz * sin(c->cy * atan(mf_arg(by * alpha, ey))
-                             + c->cg * atan(mf_arg(bg * gamma, c->eg)));
+        o->muy = o->muy0 / dsafe(1.0 + c->pdy3 * o->g2);          /* Dy / Fz */
+        o->kyn = kyn_of(c, fz, o->g2);                            /* Ky / Fz */
+        by = o->kyn / dsafe(c->cy * o->muy);
+        ey = c->pey1 + c->pey2 * o->g2 + c->pey4 * gamma * o->sa;
+        kgn = c->pky6 + c->pky7 * o->dfz;                         /* Kgamma / Fz */
+        bg = kgn / dsafe(c->cg * o->muy);
+        o->fy0 = o->muy * fz * sin(c->cy * atan(mf_arg(by * alpha, ey))
+                                   + c->cg * atan(mf_arg(bg * gamma, c->eg)));
     } else {
         /* at gamma = 0 every term above reduces exactly (bit for bit) to Fy00 */
-        muy = muy0;
-        kyn = ky0n;
-        fy0 = fy00;
+        o->muy = o->muy0;
+        o->kyn = o->ky0n;
+        o->fy0 = o->fy00;
     }
+
+    /* ---- combined slip, cosine weights (1 at pure slip) ---- */
+    bxa = c->rbx1 / sqrt(1.0 + c->rbx2 * c->rbx2 * kappa * kappa); /* rBx1 cos(atan(rBx2 k)) */
+    o->gxa = cos(c->cxa * atan(bxa * alpha));
+    byk = c->rby1 / sqrt(1.0 + c->rby2 * c->rby2 * (alpha - c->rby3) * (alpha - c->rby3));
+    o->gyk = kappa != 0.0 ? cos(c->cyk * atan(byk * kappa)) : 1.0; /* exactly 1 at 0 */
+}
+
+void mfmc_mc_forces_only(const mfmc_mc_const *c, double fz, double kappa, double alpha,
+                         double gamma, double *fx, double *fy)
+{
+    mc_slip s;
+    mc_limits(c, &fz, &kappa, &alpha, &gamma);
+    mc_slip_forces(c, fz, kappa, alpha, gamma, 0, &s);
+    *fx = s.gxa * s.fx0;
+    *fy = -(s.gyk * s.fy0); /* ISO ([decision] of mc-magic-formula.md) */
+}
+
+void mfmc_mc_relaxation(const mfmc_mc_const *c, double fz, double gamma, double vx,
+                        double *sigmax, double *sigmay)
+{
+    double kappa = 0.0, alpha = 0.0, kyn;
+    mc_limits(c, &fz, &kappa, &alpha, &gamma);
+    kyn = gamma != 0.0 ? kyn_of(c, fz, gamma * gamma) : ky0n_of(c, fz); /* A.17, A.18 */
+    *sigmay = sigma_alpha(c, kyn, fz, vx);
+    *sigmax = c->sigma_kappa;
+}
+
+void mfmc_mc_eval(const mfmc_mc_const *c, const mfmc_params *p, double fz, double kappa,
+                  double alpha, double gamma, double vx, mfmc_mc_forces *out)
+{
+    mc_slip s;
+    double dfz, g2, ag;
+    double ratio, rsq, cosa;
+    double bt, dt, et, t, shr, br, dr, mzr;
+    double fx, fy, mz;
+
+    (void)p;
+    mc_limits(c, &fz, &kappa, &alpha, &gamma);
+    mc_slip_forces(c, fz, kappa, alpha, gamma, 1, &s);
+    dfz = s.dfz;
+    g2 = s.g2;
+    ag = s.ag;
 
     /* ---- pneumatic trail (A.19-A.20) on the equivalent slip angle ---- */
     /* Kx kappa / Ky0, limited like the slips so that its square stays finite */
-    ratio = clampd(kxn * kappa / dsafe(ky0n), -SLIP_LIMIT, SLIP_LIMIT);
+    ratio = clampd(s.kxn * kappa / dsafe(s.ky0n), -SLIP_LIMIT, SLIP_LIMIT);
     rsq = ratio * ratio;
     cosa = 1.0 / sqrt(1.0 + alpha * alpha);  /* the spec's 1/sqrt(1 + alpha^2); A.19 cos */
     bt = (c->qbz1 + c->qbz2 * dfz) * (1.0 + c->qbz5 * ag + c->qbz6 * g2);
@@ -305,42 +385,34 @@ void mfmc_mc_eval(const mfmc_mc_const *c, const mfmc_params *p, double fz, doubl
 
     /* ---- residual torque ---- */
     shr = (c->qhz3 + c->qhz4 * dfz) * gamma;
-    br = c->qbz9 + c->qbz10 * by0 * c->cy;
+    br = c->qbz9 + c->qbz10 * s.by0 * c->cy;
     dr = fz * c->rc * ((c->qdz8 + c->qdz9 * dfz) * gamma
                        + (c->qdz10 + c->qdz11 * dfz) * gamma * ag) * cosa;
     /* cos(arctan(Br alpha_r)) = 1 / sqrt(1 + Br^2 alpha_r^2), alpha_r^2 as below */
     mzr = dr / sqrt(1.0 + br * br * ((alpha + shr) * (alpha + shr) + rsq));
 
-    /* ---- combined slip, cosine weights (1 at pure slip) ---- */
-    bxa = c->rbx1 / sqrt(1.0 + c->rbx2 * c->rbx2 * kappa * kappa); /* rBx1 cos(atan(rBx2 k)) */
-    gxa = cos(c->cxa * atan(bxa * alpha));
-    byk = c->rby1 / sqrt(1.0 + c->rby2 * c->rby2 * (alpha - c->rby3) * (alpha - c->rby3));
-    gyk = kappa != 0.0 ? cos(c->cyk * atan(byk * kappa)) : 1.0; /* exactly 1 at 0 */
-    fx = gxa * fx0;
-    fy = gyk * fy0;
-    mz = -t * gyk * fy00 + mzr;                             /* (A.18) */
+    /* ---- combined slip ---- */
+    fx = s.gxa * s.fx0;
+    fy = s.gyk * s.fy0;
+    mz = -t * s.gyk * s.fy00 + mzr;                         /* (A.18) */
 
     /* ---- ISO signs ([decision] of mc-magic-formula.md) ---- */
     out->fx = fx;
     out->fy = -fy;
     out->mz = -mz;
-    out->fx0 = fx0;
-    out->fy0 = -fy0;
-    out->gxa = gxa;
-    out->gyk = gyk;
-    out->fy0_nocamber = -gyk * fy00;
+    out->fx0 = s.fx0;
+    out->fy0 = -s.fy0;
+    out->gxa = s.gxa;
+    out->gyk = s.gyk;
+    out->fy0_nocamber = -s.gyk * s.fy00;
     out->t = t;
     out->mzr = -mzr;
     /* (A.21) in ISO: gamma > 0 puts the contact point A at -y of C, so qsx2 > 0 */
     out->mx = c->mx_r0 * fz * (c->qsx1 - c->qsx2 * gamma + c->qsx3 * out->fy * c->inv_fz0);
-    out->mux = mux;
-    out->muy = muy;
-    out->kxk = kxn * fz;
-    out->kya = -kyn * fz;
-    /* sigma_alpha = Ky (c1 + c2 V + c3 V^2); a negative polynomial (not with the published
-     * sets) is taken as 0, a relaxation length cannot be negative. */
-    vx = clampd(fabs(vx), 0.0, 1e4);  /* keeps c3 V^2 finite for any finite input */
-    poly = c->c1 + (c->c2 + c->c3 * vx) * vx;
-    out->sigmay = kyn * fz * (poly > 0.0 ? poly : 0.0);
+    out->mux = s.mux;
+    out->muy = s.muy;
+    out->kxk = s.kxn * fz;
+    out->kya = -s.kyn * fz;
+    out->sigmay = sigma_alpha(c, s.kyn, fz, vx);
     out->sigmax = c->sigma_kappa;
 }

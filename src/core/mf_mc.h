@@ -86,4 +86,18 @@ int mfmc_mc_prepare(mfmc_mc_const *c, const mfmc_params *p, char *errbuf, size_t
 void mfmc_mc_eval(const mfmc_mc_const *c, const mfmc_params *p, double fz, double kappa,
                   double alpha, double gamma, double vx, mfmc_mc_forces *out);
 
+/*
+ * The two parts of mfmc_mc_eval the wheel level needs on their own, with the same input
+ * limits and giving exactly its doubles:
+ *   mfmc_mc_forces_only: out->fx and out->fy (ISO W), i.e. G_xalpha Fx0 and -G_ykappa Fy0
+ *   (A.16-A.17 and the cosine weights), without the trail, Mzr and Mx (the MF-Swift
+ *   factors of (6.10));
+ *   mfmc_mc_relaxation: out->sigmax and out->sigmay, sigma_kappa and Ky (c1 + c2 V +
+ *   c3 V^2) with Ky of A.17 (A.18 at gamma = 0), which depend on (fz, gamma, vx) only.
+ */
+void mfmc_mc_forces_only(const mfmc_mc_const *c, double fz, double kappa, double alpha,
+                         double gamma, double *fx, double *fy);
+void mfmc_mc_relaxation(const mfmc_mc_const *c, double fz, double gamma, double vx,
+                        double *sigmax, double *sigmay);
+
 #endif /* MFMC_MF_MC_H */
