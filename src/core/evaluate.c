@@ -258,7 +258,8 @@ static int finish(mfmc_tyre *t, const mfmc_setup *s, int st, mfmc_result *tmp,
 {
     if (st != MFMC_OK && st != MFMC_WARNING)
         return st;
-    mfmc_result_mirror(tmp, s->mirror);
+    if (s->mirror != 1.0) /* x * 1 is x, bit for bit */
+        mfmc_result_mirror(tmp, s->mirror);
     if (mfmc_result_sanitise(tmp))
         st = mfmc_fail(t, MFMC_WARNING, "a non-finite intermediate value was replaced by 0");
     if (tmp->flags & MFMC_FLAG_CLIPPED)

@@ -529,10 +529,20 @@ static const char *const dis_names[3] = {"DIS(1)", "DIS(2)", "DIS(3)"};
 /* Finite-input check naming the first bad argument. */
 static int check_motion(const sti_motion *m, char *why, size_t n)
 {
+    double z = 0.0;
     if (!m->dis || !m->tramat || !m->vel || !m->omega || !m->omegar) {
         snprintf(why, n, "DIS, TRAMAT, VEL, OMEGA and OMEGAR must be given");
         return 0;
     }
+    /* x * 0 is +-0 for a finite x and NaN for NaN or +-Inf: one test for the 19 values in
+     * the common case, the loops below only to name the bad one */
+    for (int i = 0; i < 3; i++)
+        z += m->dis[i] * 0.0 + m->vel[i] * 0.0 + m->omega[i] * 0.0;
+    for (int i = 0; i < 9; i++)
+        z += m->tramat[i] * 0.0;
+    z += *m->omegar * 0.0;
+    if (z == 0.0)
+        return 1;
     for (int i = 0; i < 3; i++)
         if (!isfinite(m->dis[i])) {
             snprintf(why, n, "%s is not a finite number", dis_names[i]);
@@ -606,17 +616,17 @@ typedef struct sti_eval {
     int transient, road_level;
 } sti_eval;
 
-/* Kinematics and one evaluation at the deflections u, v. */
-static int evaluate(mfmc_tyre *t, const sti_motion *m, int idtyre, const double *uv,
-                    int force_transient, sti_eval *e, char *why, size_t n)
+/* Kinematics and one evaluation at the deflections u, v; model and transient as
+ * decode_switch gave them for this call. */
+static int evaluate(mfmc_tyre *t, const sti_motion *m, int idtyre, int model, int transient,
+                    const double *uv, int force_transient, sti_eval *e, char *why, size_t n)
 {
     double point[3];
-    int st, model;
+    int st;
 
     if (!check_motion(m, why, n))
         return MFMC_STI_ERROR;
-    if (!decode_switch(m->iswtch, mfmc_tyre_params(t), &model, &e->transient, why, n))
-        return MFMC_STI_ERROR;
+    e->transient = transient;
     e->road_level = road_plane(m, idtyre, point, e->normal, &e->frictn, why, n);
     if (e->road_level >= MFMC_STI_ERROR)
         return e->road_level;
@@ -727,9 +737,11 @@ static void fill_varinf(const sti_eval *e, double *v, int nvars)
     c[MFMC_STI_V_TRANSIENT] = e->in.transient;
     c[MFMC_STI_V_FLAGS] = r->flags;
     c[MFMC_STI_V_PRESSURE] = r->pressure;
-    /* a library output is never NaN or Inf; keep that promise for the shim's own ones */
-    for (int i = 0; i < n; i++)
-        v[i] = isfinite(c[i]) ? c[i] : 0.0;
+    /* a library output is never NaN or Inf; keep that promise for the shim's own ones
+     * (x - x is 0 exactly for a finite x: a branch-free select over all channels) */
+    for (int i = 0; i < MFMC_STI_NVARS; i++)
+        c[i] = c[i] - c[i] == 0.0 ? c[i] : 0.0;
+    memcpy(v, c, (size_t)n * sizeof *v);
     for (int i = n; i < nvars; i++)
         v[i] = 0.0;
 }
@@ -799,7 +811,7 @@ static void job_evaluate(sti_call *c, const sti_arrays *a, const sti_motion *m,
          * transient tyre restarts without a jump in force.  Below walking speed the root
          * is ill-defined and the states start undeflected. */
         double d0[2], d1[2], probe[2] = {1e-3, 1e-3};
-        level = evaluate(t, m, c->idtyre, uv, 1, &e, why, sizeof why);
+        level = evaluate(t, m, c->idtyre, model, transient, uv, 1, &e, why, sizeof why);
         if (level >= MFMC_STI_ERROR) {
             zero_outputs(a, forces, torque, deqder);
             deqini[0] = deqini[1] = 0.0;
@@ -808,7 +820,7 @@ static void job_evaluate(sti_call *c, const sti_arrays *a, const sti_motion *m,
         }
         d0[0] = e.r.du_dt;
         d0[1] = e.r.dv_dt;
-        level = evaluate(t, m, c->idtyre, probe, 1, &e, why, sizeof why);
+        level = evaluate(t, m, c->idtyre, model, transient, probe, 1, &e, why, sizeof why);
         if (level >= MFMC_STI_ERROR) {
             zero_outputs(a, forces, torque, deqder);
             deqini[0] = deqini[1] = 0.0;
@@ -828,7 +840,7 @@ static void job_evaluate(sti_call *c, const sti_arrays *a, const sti_motion *m,
             deqini[i] = 0.0;
     }
 
-    level = evaluate(t, m, c->idtyre, uv, 0, &e, why, sizeof why);
+    level = evaluate(t, m, c->idtyre, model, transient, uv, 0, &e, why, sizeof why);
     if (level >= MFMC_STI_ERROR) {
         zero_outputs(a, forces, torque, deqder);
         finish(c, level, "%s%s", job, why);

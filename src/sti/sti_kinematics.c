@@ -38,12 +38,14 @@ static void rotate(const double *t, const double *w, double *v)
         v[i] = t[i] * w[0] + t[i + 3] * w[1] + t[i + 6] * w[2];
 }
 
+/* x * 0 is +-0 for a finite x and NaN for NaN or +-Inf, so the sum is 0 exactly when
+ * every value is finite (one branch instead of one per value). */
 static int all_finite(const double *p, int n)
 {
+    double z = 0.0;
     for (int i = 0; i < n; i++)
-        if (!isfinite(p[i]))
-            return 0;
-    return 1;
+        z += p[i] * 0.0;
+    return z == 0.0;
 }
 
 int mfmc_sti_kinematics_compute(const double *dis, const double *tramat, const double *vel,
@@ -61,7 +63,7 @@ int mfmc_sti_kinematics_compute(const double *dis, const double *tramat, const d
         return MFMC_EDOMAIN;
     /* TRAMAT must be a proper rotation: orthonormal columns, det = +1. */
     for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++) {
+        for (int j = i; j < 3; j++) { /* the Gram matrix is symmetric, bit for bit */
             double g = dot3(tramat + 3 * i, tramat + 3 * j) - (i == j ? 1.0 : 0.0);
             if (fabs(g) > 1e-6)
                 return MFMC_EDOMAIN;
