@@ -165,7 +165,8 @@ static inline int vm_finite_(double x) { return (vm_bits_(x) & VM_EXP_MASK_) != 
  * chosen by |x| against 7/16, 11/16, 19/16, 39/16 (for c = inf, t = -1/|x|), so that
  * |t| <= 7/16.  |x| - c is exact there (Sterbenz) and c|x| is exact except for c = 3/2;
  * the rounding of t then costs at most ~0.25 ulp of the result, because atan(c) dominates
- * it.  atan(t) = t + t^3 P(t^2) (minimax, relative error 5e-18), and atan(c) + t is added
+ * it.  atan(t) = t + t^3 P(t^2) (minimax, relative error 5e-18, evaluated by Estrin: its
+ * rounding is scaled by t^2/3 <= 0.064 in the result), and atan(c) + t is added
  * error-free (two-sum) before the small terms, so that only one more rounding remains.
  * The sign of x is put back last, so atan(-0) = -0 and atan(-x) = -atan(x) exactly.
  */
@@ -180,19 +181,18 @@ static inline double vm_atan(double x)
     double num = r4 ? -1.0 : a - c;
     double den = r4 ? a : c*a + 1.0;
     double t = num/den;
+    /* P(u) by Estrin's scheme: the pairs, then u^2, u^4, u^8 combine them, so the chain
+     * after t is ~6 dependent operations instead of Horner's 22 (mfmc's scalar path is a
+     * chain of dependent atan calls: latency, not throughput, is its cost) */
     double u = t*t;
-    double p = VM_ATAN10;
-    p = p*u + VM_ATAN9;
-    p = p*u + VM_ATAN8;
-    p = p*u + VM_ATAN7;
-    p = p*u + VM_ATAN6;
-    p = p*u + VM_ATAN5;
-    p = p*u + VM_ATAN4;
-    p = p*u + VM_ATAN3;
-    p = p*u + VM_ATAN2;
-    p = p*u + VM_ATAN1;
-    p = p*u + VM_ATAN0;
-    double tail = t*(u*p);
+    double u2 = u*u, t3 = t*u;
+    double u4 = u2*u2;
+    double q0 = VM_ATAN0 + VM_ATAN1*u, q1 = VM_ATAN2 + VM_ATAN3*u;
+    double q2 = VM_ATAN4 + VM_ATAN5*u, q3 = VM_ATAN6 + VM_ATAN7*u;
+    double q4 = VM_ATAN8 + VM_ATAN9*u;
+    double h0 = q0 + q1*u2, h1 = q2 + q3*u2, h2 = q4 + VM_ATAN10*u2;
+    double p = (h0 + h1*u4) + h2*(u4*u4);
+    double tail = t3*p;
     /* two-sum bh + t: s + e == bh + t exactly */
     double s = bh + t;
     double bv = s - t;

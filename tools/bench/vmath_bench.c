@@ -1,6 +1,9 @@
 /*
  * vmath_bench.c -- ns per call of the src/core/vmath.h kernels against the C library, in a
  * scalar loop (vectorisation switched off for that loop) and in the loop gcc vectorises.
+ * A third column, latency, times a dependent chain x = x0 + d*f(x): every call waits for
+ * the previous result, as in the scalar tyre call (D sin(C atan(B x - E (B x - atan(B x)))),
+ * where the critical path of a kernel matters more than its throughput.
  * Not a test: the numbers depend on the machine.  Built by tools/bench/CMakeLists.txt at
  * -O3 -march=x86-64-v3 -fno-trapping-math when the compiler is gcc on x86-64.
  *
@@ -71,6 +74,67 @@ static SCALAR_LOOP void s_sincos(void)
     for (int i = 0; i < N; i++) { out1[i] = sin(in1[i]); out2[i] = cos(in1[i]); }
 }
 
+/* dependent chains: the argument of each call is derived from the previous result; the
+ * offsets and scale keep x inside the range of interest (about [x0 - d, x0 + d]) */
+#define CHAIN_N 4096
+#define CHAIN(name, x0, d, expr)                                                              \
+    static SCALAR_LOOP void c_##name(void)                                                   \
+    {                                                                                        \
+        double x = out2[0] * 0.0 + (x0);                                                     \
+        for (int i = 0; i < CHAIN_N; i++) x = (x0) + (d)*(expr);                             \
+        out1[0] = x;                                                                         \
+    }
+
+CHAIN(vm_atan, 1.3, 0.5, vm_atan(x))
+CHAIN(atan, 1.3, 0.5, atan(x))
+CHAIN(vm_sin, 1.3, 0.5, vm_sin(x))
+CHAIN(sin, 1.3, 0.5, sin(x))
+CHAIN(vm_cos, 1.3, 0.5, vm_cos(x))
+CHAIN(cos, 1.3, 0.5, cos(x))
+CHAIN(vm_tan, 0.3, 0.5, vm_tan(x))
+CHAIN(tan, 0.3, 0.5, tan(x))
+CHAIN(vm_exp, 0.3, 0.2, vm_exp(x))
+CHAIN(exp, 0.3, 0.2, exp(x))
+CHAIN(vm_log, 2.0, 0.5, vm_log(x))
+CHAIN(log, 2.0, 0.5, log(x))
+CHAIN(vm_pow, 2.0, 0.3, vm_pow(x, 1.7))
+CHAIN(pow, 2.0, 0.3, pow(x, 1.7))
+static SCALAR_LOOP void c_vm_sincos(void)
+{
+    double x = out2[0] * 0.0 + 1.3;
+    for (int i = 0; i < CHAIN_N; i++) {
+        double s, c;
+        vm_sincos(x, &s, &c);
+        x = 1.3 + 0.3*(s + c);
+    }
+    out1[0] = x;
+}
+static SCALAR_LOOP void c_sincos(void)
+{
+    double x = out2[0] * 0.0 + 1.3;
+    for (int i = 0; i < CHAIN_N; i++) x = 1.3 + 0.3*(sin(x) + cos(x));
+    out1[0] = x;
+}
+/* the shape of the Magic Formula: D sin(C atan(B x - E (B x - atan(B x)))) */
+static SCALAR_LOOP void c_vm_mf(void)
+{
+    double x = out2[0] * 0.0 + 0.1;
+    for (int i = 0; i < CHAIN_N; i++) {
+        double bx = 10.0*x;
+        x = 0.1 + 0.05*vm_sin(1.6*vm_atan(bx - 0.3*(bx - vm_atan(bx))));
+    }
+    out1[0] = x;
+}
+static SCALAR_LOOP void c_mf(void)
+{
+    double x = out2[0] * 0.0 + 0.1;
+    for (int i = 0; i < CHAIN_N; i++) {
+        double bx = 10.0*x;
+        x = 0.1 + 0.05*sin(1.6*atan(bx - 0.3*(bx - atan(bx))));
+    }
+    out1[0] = x;
+}
+
 static double time_loop(void (*f)(void), int reps)
 {
     double best = 1e30;
@@ -93,23 +157,37 @@ int main(int argc, char **argv)
         in1[i] = (u - 0.5) * 8.0;         /* atan, sin, cos, tan, exp; pow's exponent */
         in2[i] = 0.01 + u * 10.0;          /* log, pow's base */
     }
-    struct { const char *name; void (*vs)(void), (*vv)(void), (*ls)(void), (*lv)(void); } t[] = {
-        {"atan", s_vm_atan, v_vm_atan, s_atan, v_atan},
-        {"sin", s_vm_sin, v_vm_sin, s_sin, v_sin},
-        {"cos", s_vm_cos, v_vm_cos, s_cos, v_cos},
-        {"sincos", s_vm_sincos, v_vm_sincos, s_sincos, s_sincos},
-        {"tan", s_vm_tan, v_vm_tan, s_tan, v_tan},
-        {"exp", s_vm_exp, v_vm_exp, s_exp, v_exp},
-        {"log", s_vm_log, v_vm_log, s_log, v_log},
-        {"pow", s_vm_pow, v_vm_pow, s_pow, v_pow},
+    struct {
+        const char *name;
+        void (*vs)(void), (*vv)(void), (*ls)(void), (*lv)(void), (*vc)(void), (*lc)(void);
+    } t[] = {
+        {"atan", s_vm_atan, v_vm_atan, s_atan, v_atan, c_vm_atan, c_atan},
+        {"sin", s_vm_sin, v_vm_sin, s_sin, v_sin, c_vm_sin, c_sin},
+        {"cos", s_vm_cos, v_vm_cos, s_cos, v_cos, c_vm_cos, c_cos},
+        {"sincos", s_vm_sincos, v_vm_sincos, s_sincos, s_sincos, c_vm_sincos, c_sincos},
+        {"tan", s_vm_tan, v_vm_tan, s_tan, v_tan, c_vm_tan, c_tan},
+        {"exp", s_vm_exp, v_vm_exp, s_exp, v_exp, c_vm_exp, c_exp},
+        {"log", s_vm_log, v_vm_log, s_log, v_log, c_vm_log, c_log},
+        {"pow", s_vm_pow, v_vm_pow, s_pow, v_pow, c_vm_pow, c_pow},
+        {"mf", NULL, NULL, NULL, NULL, c_vm_mf, c_mf},
     };
-    printf("ns per call, %d values in [-4, 4] (log, pow base: [0.01, 10]), best of 5\n", N);
-    printf("%-8s %12s %12s %12s %12s\n", "function", "vm scalar", "vm vector", "libm", "speed-up");
+    printf("ns per call, %d values in [-4, 4] (log, pow base: [0.01, 10]), best of 5;\n"
+           "latency: ns per call of a dependent chain (mf: per D sin(C atan(Bx - E(Bx - atan Bx))))\n",
+           N);
+    printf("%-8s %10s %10s %10s %9s %11s %11s %9s\n", "function", "vm scalar", "vm vector",
+           "libm", "speed-up", "vm latency", "libm lat.", "lat. x");
     for (size_t i = 0; i < sizeof t / sizeof t[0]; i++) {
+        double vl = time_loop(t[i].vc, reps), ll = time_loop(t[i].lc, reps);
+        if (!t[i].vs) {
+            printf("%-8s %10s %10s %10s %9s %11.2f %11.2f %8.2fx\n", t[i].name, "", "", "", "",
+                   vl, ll, ll / vl);
+            continue;
+        }
         double a = time_loop(t[i].vs, reps), b = time_loop(t[i].vv, reps);
         double c = time_loop(t[i].ls, reps), d = time_loop(t[i].lv, reps);
         double lib = c < d ? c : d;
-        printf("%-8s %12.2f %12.2f %12.2f %11.1fx\n", t[i].name, a, b, lib, lib / b);
+        printf("%-8s %10.2f %10.2f %10.2f %8.1fx %11.2f %11.2f %8.2fx\n", t[i].name, a, b, lib,
+               lib / b, vl, ll, ll / vl);
     }
     return 0;
 }
