@@ -233,6 +233,14 @@ int mfmc_mc_prepare(mfmc_mc_const *c, const mfmc_params *p, char *errbuf, size_t
     return MFMC_OK;
 }
 
+/* The helpers below are inlined into each caller, so that mfmc_mc_eval runs the same
+ * straight-line code as a single function would. */
+#if defined(__GNUC__)
+#define MC_INLINE static inline __attribute__((always_inline))
+#else
+#define MC_INLINE static inline
+#endif
+
 /* The pure-slip forces and the combined-slip weights of one (clamped) point. */
 typedef struct mc_slip {
     double dfz, g2, ag, sa;
@@ -244,7 +252,7 @@ typedef struct mc_slip {
 } mc_slip;
 
 /* The input limits of mfmc_mc_eval (mf_mc.h). */
-static void mc_limits(const mfmc_mc_const *c, double *fz, double *kappa, double *alpha,
+MC_INLINE void mc_limits(const mfmc_mc_const *c, double *fz, double *kappa, double *alpha,
                       double *gamma)
 {
     /* Lift-off: evaluate at Fz = 0, where every force and moment is 0 and the friction
@@ -256,14 +264,14 @@ static void mc_limits(const mfmc_mc_const *c, double *fz, double *kappa, double 
 }
 
 /* Ky0 / Fz (A.18): the gamma = 0 cornering stiffness over the load. */
-static double ky0n_of(const mfmc_mc_const *c, double fz)
+MC_INLINE double ky0n_of(const mfmc_mc_const *c, double fz)
 {
     return c->pky1 * sin_atan_over(c->pky2, fz * c->inv_fz0 / c->pky3) / c->pky3;
 }
 
 /* Ky / Fz (A.17) at gamma != 0:
  * Ky = pKy1 Fz0 sin(pKy2 arctan(Fz / ((pKy3 + pKy4 g^2) Fz0))) / (1 + pKy5 g^2) */
-static double kyn_of(const mfmc_mc_const *c, double fz, double g2)
+MC_INLINE double kyn_of(const mfmc_mc_const *c, double fz, double g2)
 {
     double d3 = dsafe(c->pky3 + c->pky4 * g2);
     return c->pky1 * sin_atan_over(c->pky2, fz * c->inv_fz0 / d3) / d3
@@ -272,7 +280,7 @@ static double kyn_of(const mfmc_mc_const *c, double fz, double g2)
 
 /* sigma_alpha = Ky (c1 + c2 V + c3 V^2), kyn = Ky/Fz; a negative polynomial (not with the
  * published sets) is taken as 0, a relaxation length cannot be negative. */
-static double sigma_alpha(const mfmc_mc_const *c, double kyn, double fz, double vx)
+MC_INLINE double sigma_alpha(const mfmc_mc_const *c, double kyn, double fz, double vx)
 {
     double poly;
     vx = clampd(fabs(vx), 0.0, 1e4);  /* keeps c3 V^2 finite for any finite input */
@@ -283,7 +291,7 @@ static double sigma_alpha(const mfmc_mc_const *c, double kyn, double fz, double 
 /* Pure slip (A.16-A.18) and the combined-slip weights at a clamped point.  with_fy00 = 0
  * skips the gamma = 0 force Fy00 (and its Ky0, By0) where Fy0 does not need it, i.e. at
  * gamma != 0: only the trail and Mzr use it there. */
-static void mc_slip_forces(const mfmc_mc_const *c, double fz, double kappa, double alpha,
+MC_INLINE void mc_slip_forces(const mfmc_mc_const *c, double fz, double kappa, double alpha,
                            double gamma, int with_fy00, mc_slip *o)
 {
     double sk, bx, ex, by, ey, kgn, bg, bxa, byk;
