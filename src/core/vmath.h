@@ -15,17 +15,21 @@
  *     products of 26-bit halves) are written with plain operations and would be broken
  *     by a contracting compiler.
  * -fno-trapping-math (or not) does not change results; it only lets gcc if-convert more.
- * Speed over the last half ulp: plain Horner kernels, reductions that end in one rounded
- * value (plus a tail only where it is free), extra precision only inside vm_pow.
+ * Speed over the last half ulp: reductions that end in one rounded value (plus a tail only
+ * where it is free), extra precision only inside vm_pow.  Latency as well as throughput:
+ * the scalar tyre call is a chain of dependent calls (D sin(C atan(Bx - E(Bx - atan Bx))))
+ * and without FMA every Horner step is a dependent multiply and add, so the polynomials
+ * are evaluated by Estrin's scheme (depth ~log2 of the degree), with the leading
+ * coefficient kept out of the pairs where its rounding would reach the result.
  *
  * Accuracy, measured by tests/test_core_vmath.c against long double (max error in ulps of
  * the correctly rounded result; >= 10^6 points per row, see the table printed by that test):
  *   vm_atan    0.71 ulp  whole double range
- *   vm_sin     1.83 ulp  |x| <= 2^20; finite, |.| <= 1 beyond
- *   vm_cos     1.82 ulp  |x| <= 2^20 (idem)
+ *   vm_sin     2.02 ulp  |x| <= 2^20; finite, |.| <= 1 beyond
+ *   vm_cos     1.94 ulp  |x| <= 2^20 (idem)
  *   vm_sincos  1.07 ulp  |x| <= 2^20 (idem); not the same bits as vm_sin, vm_cos
- *   vm_tan     2.30 ulp  |x| <= 2^20; finite beyond
- *   vm_exp     0.98 ulp  whole range (subnormal results in units of 2^-1074)
+ *   vm_tan     2.17 ulp  |x| <= 2^20; finite beyond
+ *   vm_exp     0.99 ulp  whole range (subnormal results in units of 2^-1074)
  *   vm_log     1.98 ulp  whole range, subnormals included
  *   vm_pow     1.0 ulp   |y log x| <~ 20;  2.1 ulp |y log x| <~ 460;  11 ulp |y log x| <= 709
  *              (the error of the exponent, ~|y log x| 2^-59 absolute, is amplified by exp)
@@ -204,77 +208,77 @@ static inline double vm_atan(double x)
 /* ---- sin, cos, sincos, tan ---------------------------------------------------------------- */
 
 /*
- * a - m pi/2 = r + rl for a >= 0 and an integer (or, for cos, odd) m with |m| < 2^20, close
- * to a/(pi/2).  Cody-Waite with pi/2 = C1 + C2 + C3, C1 and C2 of 33 bits (m C1, m C2
- * exact) and a 53-bit C3: 119 bits of pi/2.  a - m C1 is exact by Sterbenz except for m = 1
- * and a < C1/2, which only cos meets (with_hl: its error is recovered, because there
- * |m C1| > a).  hi - m C2 keeps its rounding error (fast two-sum: it is exact when |hi| >=
- * |m C2|, and otherwise hi - m C2 is itself exact, being a multiple of 2^-65 below 2^-12),
- * and r + rl carries the sum to ~|m| 2^-119: an absolute error of ~2^-99 for |x| <= 2^20,
- * rounded r plus a tail, no double-double arithmetic after it.
+ * a - m pi/2 = t + lo for a >= 0 and an integer m with |m| < 2^20, close to a/(pi/2),
+ * given as m = j (mode 0), 2j (mode 1) or 2j + 1 (mode 2, only with this one the first
+ * subtraction can be inexact).  Cody-Waite with pi/2 = C1 + C2 + C3, C1 and C2 of 33 bits
+ * (m C1, m C2 exact, also when formed as j (2 C1) + C1: both parts and the sum are exact)
+ * and a 53-bit C3: 119 bits of pi/2.  a - m C1 is exact by Sterbenz except for m = 1 and
+ * a < C1/2, which only mode 2 meets (its error hl is recovered, because there |m C1| > a).
+ * hi - m C2 keeps its rounding error (fast two-sum: it is exact when |hi| >= |m C2|, and
+ * otherwise hi - m C2 is itself exact, being a multiple of 2^-65 below 2^-12).
+ * t + lo carries the sum to ~|m| 2^-119: an absolute error of ~2^-99 for |x| <= 2^20.
+ * t + lo is not renormalised: the kernels start their polynomial on t at once (the tail
+ * is ready long before they need it), and lo (|lo| <~ ulp(t) + |m| C3 < 2^-49) enters
+ * through the derivative, with cos or sin of t to enough terms for |lo| that large.
  * Caveat: that is an absolute bound.  Where sin or cos is itself tiny, i.e. x within
  * ~2^-40 of a nonzero multiple of pi/2, the relative error grows as 2^-99/|result| (the
  * doubles nearest k pi/2 below 2^20 have results ~2^-52: tens of ulps there, ~2^-99 absolute).
  */
-static inline double vm_sub_pio2_(double a, double m, double *rl, int with_hl)
+static inline double vm_sub_pio2_(double a, double j, int mode, double *lo)
 {
-    double hm = m*VM_PIO2_1;
+    double s = mode == 0 ? 1.0 : 2.0; /* exact scalings: j (2 C) == (2j) C bit for bit */
+    double hm = mode == 2 ? j*(2.0*VM_PIO2_1) + VM_PIO2_1 : j*(s*VM_PIO2_1);
+    double w = mode == 2 ? j*(2.0*VM_PIO2_2) + VM_PIO2_2 : j*(s*VM_PIO2_2);
+    double m = mode == 2 ? 2.0*j + 1.0 : s*j;
     double hi = a - hm;
-    double hl = with_hl ? a - (hi + hm) : 0.0;
-    double w = m*VM_PIO2_2;
     double t = hi - w;
     double tl = (hi - t) - w;
-    double lo = (tl + hl) - m*VM_PIO2_3;
-    double r = t + lo;
-    *rl = lo - (r - t);
-    return r;
+    double hl = a - (hi + hm);
+    *lo = (mode == 2 ? tl + hl : tl) - m*VM_PIO2_3;
+    return t;
 }
 
-/* sin(r + rl) for |r| <= pi/2: r + r^3 W(r^2) + rl cos r, with cos r ~ 1 - r^2/2 (the
- * error of that approximation times |rl| <= 2^-53 costs < 0.25 ulp) */
-static inline double vm_sinw_k_(double r, double rl)
+/* sin(t + lo) for |t| <= pi/2: t + t^3 W(t^2) + lo cos t, cos t to the u^3 term (|lo| <
+ * 2^-49: the omitted u^4 term is < 0.03 ulp).  W = W0 + u R(u), R by Estrin (depth 3
+ * instead of Horner's 7): W0 is added last, so that, as in Horner, only one rounding of
+ * a value ~W0 reaches t^3 W (up to -0.57 at t = pi/2, where an Estrin pair W0 + W1 u
+ * rounded on its own would cost another ~0.5 ulp) */
+static inline double vm_sinw_k_(double t, double lo)
 {
-    double u = r*r;
-    double p = VM_SINW7;
-    p = p*u + VM_SINW6;
-    p = p*u + VM_SINW5;
-    p = p*u + VM_SINW4;
-    p = p*u + VM_SINW3;
-    p = p*u + VM_SINW2;
-    p = p*u + VM_SINW1;
-    p = p*u + VM_SINW0;
-    return r + (r*u*p + rl*(1.0 - 0.5*u));
+    double u = t*t;
+    double u2 = u*u, t3 = t*u;
+    double q0 = VM_SINW1 + VM_SINW2*u, q1 = VM_SINW3 + VM_SINW4*u;
+    double q2 = VM_SINW5 + VM_SINW6*u;
+    double rr = (q0 + q1*u2) + (q2 + VM_SINW7*u2)*(u2*u2);
+    double p = VM_SINW0 + u*rr;
+    double c = 1.0 - u*(0.5 - u*(1.0/24 - u*(1.0/720)));
+    return t + (t3*p + lo*c);
 }
 
-/* sin(r + rl), |r| <= pi/4: r + r^3 S(r^2) + rl (rl cos r ~ rl: < 0.15 ulp) */
-static inline double vm_sin_k_(double r, double rl)
+/* sin(t + lo), |t| <= pi/4: t + t^3 S(t^2) + lo cos t (cos to the u^2 term) */
+static inline double vm_sin_k_(double t, double lo)
 {
-    double u = r*r;
-    double p = VM_SIN5;
-    p = p*u + VM_SIN4;
-    p = p*u + VM_SIN3;
-    p = p*u + VM_SIN2;
-    p = p*u + VM_SIN1;
-    p = p*u + VM_SIN0;
-    return r + (r*u*p + rl);
+    double u = t*t;
+    double u2 = u*u, t3 = t*u;
+    double q0 = VM_SIN0 + VM_SIN1*u, q1 = VM_SIN2 + VM_SIN3*u, q2 = VM_SIN4 + VM_SIN5*u;
+    double p = (q0 + q1*u2) + q2*(u2*u2);
+    double c = 1.0 - u*(0.5 - u*(1.0/24));
+    return t + (t3*p + lo*c);
 }
 
-/* cos(r + rl), |r| <= pi/4: 1 - r^2/2 + r^4 C(r^2) - r rl.  1 - r^2/2 keeps the rounding
- * error of the subtraction (exact: r^2/2 <= 1); the rounding of r^2 itself (<= 0.3 ulp of
- * the result) is accepted. */
-static inline double vm_cos_k_(double r, double rl)
+/* cos(t + lo), |t| <= pi/4: 1 - t^2/2 + t^4 C(t^2) - lo sin t (sin to the t^3 term).
+ * 1 - t^2/2 keeps the rounding error of the subtraction (exact: t^2/2 <= 1); the rounding
+ * of t^2 itself (<= 0.3 ulp of the result) is accepted. */
+static inline double vm_cos_k_(double t, double lo)
 {
-    double u = r*r;
+    double u = t*t;
     double h = 0.5*u;
     double w = 1.0 - h;
     double ew = (1.0 - w) - h;
-    double p = VM_COS5;
-    p = p*u + VM_COS4;
-    p = p*u + VM_COS3;
-    p = p*u + VM_COS2;
-    p = p*u + VM_COS1;
-    p = p*u + VM_COS0;
-    return w + (ew + (u*u*p - r*rl));
+    double u2 = u*u, lt = lo*t;
+    double q0 = VM_COS0 + VM_COS1*u, q1 = VM_COS2 + VM_COS3*u, q2 = VM_COS4 + VM_COS5*u;
+    double p = (q0 + q1*u2) + q2*(u2*u2);
+    return w + (ew + (u2*p - (lt - lt*u*(1.0/6))));
 }
 
 /*
@@ -290,10 +294,10 @@ static inline double vm_sin(double x)
     double a = vm_fabs_(x);
     double kb = a*VM_1OPI + VM_ROUND_;
     double k = kb - VM_ROUND_;
-    double rl;
-    double r = vm_sub_pio2_(a, 2.0*k, &rl, 0);
+    double lo;
+    double r = vm_sub_pio2_(a, k, 1, &lo);
     int ok = vm_fabs_(r) <= 1.5709;
-    double y = vm_sinw_k_(ok ? r : 0.0, ok ? rl : 0.0);
+    double y = vm_sinw_k_(ok ? r : 0.0, ok ? lo : 0.0);
     uint64_t flip = ok ? (vm_bits_(kb) & 1u) << 63 : 0u;
     double res = vm_double_(vm_bits_(y) ^ flip ^ (vm_bits_(x) & VM_SIGN_));
     return vm_finite_(x) ? res : x - x;
@@ -308,10 +312,10 @@ static inline double vm_cos(double x)
     double a = vm_fabs_(x);
     double kb = (a*VM_1OPI - 0.5) + VM_ROUND_;
     double j = kb - VM_ROUND_;
-    double rl;
-    double r = vm_sub_pio2_(a, 2.0*j + 1.0, &rl, 1);
+    double lo;
+    double r = vm_sub_pio2_(a, j, 2, &lo);
     int ok = vm_fabs_(r) <= 1.5709;
-    double y = vm_sinw_k_(ok ? r : 0.0, ok ? rl : 0.0);
+    double y = vm_sinw_k_(ok ? r : 0.0, ok ? lo : 0.0);
     uint64_t flip = ok ? (~vm_bits_(kb) & 1u) << 63 : 0u;
     double res = vm_double_(vm_bits_(y) ^ flip);
     return vm_finite_(x) ? res : x - x;
@@ -324,7 +328,7 @@ static inline double vm_reduce_pio4_(double a, double *rl, uint64_t *q)
     double kb = a*VM_2OPI + VM_ROUND_;
     double k = kb - VM_ROUND_;
     double l;
-    double r = vm_sub_pio2_(a, k, &l, 0);
+    double r = vm_sub_pio2_(a, k, 0, &l);
     int ok = vm_fabs_(r) <= 0.7854;
     *rl = ok ? l : 0.0;
     *q = ok ? (vm_bits_(kb) & 3u) : 0u;
@@ -383,7 +387,7 @@ static inline double vm_tan(double x)
  * exp(x + xl), |xl| << |x| (xl = 0 for vm_exp; pow's low part of y log x).
  * x = k ln2 + r, |r| <= ln2/2: k by the rounding trick, r = (x - k L1) + (xl - k L2) with
  * a 42-bit L1 (k L1 and the subtraction exact), rounded once.  exp(r) = 1 + (r + r^2 E(r)),
- * E of degree 9 (minimax), plain Horner.  (A table of 2^(j/64) would shorten E, but gcc
+ * E of degree 9 (minimax).  (A table of 2^(j/64) would shorten E, but gcc
  * does not vectorise its lookup in an if-converted loop.)  2^k is applied as two factors
  * 2^k1 2^k2 built from exponent bits, so that every k from -1076 to 1024 is representable;
  * the first product is exact and the second rounds once, also into the subnormal range
@@ -398,17 +402,15 @@ static inline double vm_exp_dd_(double x, double xl)
     double kb = xc*VM_INVLN2 + VM_ROUND_;
     double k = kb - VM_ROUND_;
     double r = (xc - k*VM_LN2_1) + (xl - k*VM_LN2_2);
-    double p = VM_EXP9;
-    p = p*r + VM_EXP8;
-    p = p*r + VM_EXP7;
-    p = p*r + VM_EXP6;
-    p = p*r + VM_EXP5;
-    p = p*r + VM_EXP4;
-    p = p*r + VM_EXP3;
-    p = p*r + VM_EXP2;
-    p = p*r + VM_EXP1;
-    p = p*r + VM_EXP0;
-    double y = 1.0 + (r + r*r*p);
+    /* r^2 E = E0 r^2 + r^3 R(r), R by Estrin (depth 4 instead of Horner's 9): E0 is not
+     * in an Estrin pair, whose rounding (of a value ~0.5) would reach the result; the
+     * roundings inside R are scaled by |r^3| <= 0.042 */
+    double r2 = r*r;
+    double r3 = r2*r, r4 = r2*r2;
+    double q0 = VM_EXP1 + VM_EXP2*r, q1 = VM_EXP3 + VM_EXP4*r, q2 = VM_EXP5 + VM_EXP6*r;
+    double q3 = VM_EXP7 + VM_EXP8*r;
+    double rr = ((q0 + q1*r2) + (q2 + q3*r2)*r4) + VM_EXP9*(r4*r4);
+    double y = 1.0 + (r + (VM_EXP0*r2 + r3*rr));
     /* k + 2048 from the significand bits of kb (wraps harmlessly for NaN) */
     uint64_t kk = vm_bits_(kb) - vm_bits_(VM_ROUND_) + 2048u;
     uint64_t e1 = (kk >> 1) - 1u;        /* biased exponent of 2^k1, k1 = floor(k/2) */
@@ -445,14 +447,13 @@ static inline double vm_log_reduce_(double x, double *f, double *d, double *dl)
 
 static inline double vm_log_poly_(double z)
 {
-    double p = VM_LOG6;
-    p = p*z + VM_LOG5;
-    p = p*z + VM_LOG4;
-    p = p*z + VM_LOG3;
-    p = p*z + VM_LOG2;
-    p = p*z + VM_LOG1;
-    p = p*z + VM_LOG0;
-    return p;
+    /* L0 + z R(z), R by Estrin: depth 4 instead of Horner's 6.  L0 is added last, as in
+     * Horner, because vm_log_dd_ needs s^3 L to ~2^-59 of log x: a rounded Estrin pair
+     * L0 + L1 z would add up to 2^-54 relative to L (measured: pow's error grew by ~20 %) */
+    double z2 = z*z;
+    double h0 = (VM_LOG1 + VM_LOG2*z) + (VM_LOG3 + VM_LOG4*z)*z2;
+    double h1 = VM_LOG5 + VM_LOG6*z;
+    return VM_LOG0 + z*(h0 + h1*(z2*z2));
 }
 
 /* log: k L1 + 2s + (k L2 + s^3 L), s a plain quotient (its rounding is the main error
