@@ -151,7 +151,20 @@ static inline double vm_double_(uint64_t u)
 
 #define VM_SIGN_ 0x8000000000000000u
 
+/* |x| and copysign are pure sign-bit operations.  With gcc and clang the builtins keep them
+ * in the floating-point registers (andpd, orpd, expanded inline at every optimisation
+ * level); the integer form below makes gcc move a scalar value to a general register and
+ * back, ~6 cycles on the critical path of a dependent chain of calls.  Same bits. */
+#if defined(__GNUC__)
+static inline double vm_fabs_(double x) { return __builtin_fabs(x); }
+static inline double vm_copysign_(double x, double y) { return __builtin_copysign(x, y); }
+#else
 static inline double vm_fabs_(double x) { return vm_double_(vm_bits_(x) & ~(uint64_t)VM_SIGN_); }
+static inline double vm_copysign_(double x, double y)
+{
+    return vm_double_((vm_bits_(x) & ~(uint64_t)VM_SIGN_) | (vm_bits_(y) & VM_SIGN_));
+}
+#endif
 
 #define VM_EXP_MASK_ 0x7ff0000000000000u
 
@@ -202,7 +215,7 @@ static inline double vm_atan(double x)
     double bv = s - t;
     double e = (bh - bv) + (t - (s - bv));
     double r = s + ((e + bl) + tail);
-    return vm_double_(vm_bits_(r) | (vm_bits_(x) & VM_SIGN_));
+    return vm_copysign_(r, x);
 }
 
 /* ---- sin, cos, sincos, tan ---------------------------------------------------------------- */
@@ -299,7 +312,10 @@ static inline double vm_sin(double x)
     int ok = vm_fabs_(r) <= 1.5709;
     double y = vm_sinw_k_(ok ? r : 0.0, ok ? lo : 0.0);
     uint64_t flip = ok ? (vm_bits_(kb) & 1u) << 63 : 0u;
-    double res = vm_double_(vm_bits_(y) ^ flip ^ (vm_bits_(x) & VM_SIGN_));
+    /* the sign as a factor +-1, ready long before y: the exact product replaces bit
+     * operations on y that would cross register files at the end of the chain */
+    double sg = vm_double_(vm_bits_(1.0) ^ flip ^ (vm_bits_(x) & VM_SIGN_));
+    double res = y*sg;
     return vm_finite_(x) ? res : x - x;
 }
 
@@ -317,7 +333,7 @@ static inline double vm_cos(double x)
     int ok = vm_fabs_(r) <= 1.5709;
     double y = vm_sinw_k_(ok ? r : 0.0, ok ? lo : 0.0);
     uint64_t flip = ok ? (~vm_bits_(kb) & 1u) << 63 : 0u;
-    double res = vm_double_(vm_bits_(y) ^ flip);
+    double res = y*vm_double_(vm_bits_(1.0) ^ flip); /* exact, see vm_sin */
     return vm_finite_(x) ? res : x - x;
 }
 
@@ -335,12 +351,6 @@ static inline double vm_reduce_pio4_(double a, double *rl, uint64_t *q)
     return ok ? r : 0.0;
 }
 
-/* flips the sign of v when bit 1 of q is set */
-static inline double vm_qsign_(double v, uint64_t q)
-{
-    return vm_double_(vm_bits_(v) ^ ((q & 2u) << 62));
-}
-
 /*
  * sin and cos together: one quadrant reduction and the two short kernels, blended by
  * quadrant.  Cheaper than vm_sin + vm_cos, but not the same bits (each within its bound;
@@ -354,10 +364,13 @@ static inline void vm_sincos(double x, double *s, double *c)
     double r = vm_reduce_pio4_(a, &rl, &q);
     double sv = vm_sin_k_(r, rl), cv = vm_cos_k_(r, rl);
     int odd = (q & 1u) != 0;
-    double sr = vm_qsign_(odd ? cv : sv, q);
-    double cr = vm_qsign_(odd ? sv : cv, q + 1u);
+    /* signs as exact factors +-1 (see vm_sin) */
+    double fs = vm_double_(vm_bits_(1.0) ^ ((q & 2u) << 62) ^ (vm_bits_(x) & VM_SIGN_));
+    double fc = vm_double_(vm_bits_(1.0) ^ (((q + 1u) & 2u) << 62));
+    double sr = (odd ? cv : sv)*fs;
+    double cr = (odd ? sv : cv)*fc;
     int fin = vm_finite_(x);
-    *s = fin ? vm_double_(vm_bits_(sr) ^ (vm_bits_(x) & VM_SIGN_)) : x - x;
+    *s = fin ? sr : x - x;
     *c = fin ? cr : x - x;
 }
 
@@ -376,8 +389,8 @@ static inline double vm_tan(double x)
     double sv = vm_sin_k_(r, rl), cv = vm_cos_k_(r, rl);
     int odd = (q & 1u) != 0;
     double t = (odd ? cv : sv)/(odd ? sv : cv);
-    t = odd ? -t : t;
-    double res = vm_double_(vm_bits_(t) ^ (vm_bits_(x) & VM_SIGN_));
+    /* -t for odd q and the sign of x, as one exact factor (see vm_sin) */
+    double res = t*vm_double_(vm_bits_(1.0) ^ ((q & 1u) << 63) ^ (vm_bits_(x) & VM_SIGN_));
     return vm_finite_(x) ? res : x - x;
 }
 
@@ -550,7 +563,7 @@ static inline double vm_cbrt(double x)
     double yn = ys - (ys*ys*ys - as)/(3.0*ys*ys);
     yn = big ? yn*0x1p18 : small ? yn*0x1p-18 : yn;
     double r = regular ? yn : (a == 0.0 ? 0.0 : a);
-    return vm_double_(vm_bits_(r) | (vm_bits_(x) & VM_SIGN_));
+    return vm_copysign_(r, x);
 }
 
 #endif
