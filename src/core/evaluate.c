@@ -63,19 +63,11 @@ int mfmc_eval_resolve(mfmc_tyre *t, const mfmc_options *opt, mfmc_setup *s)
     return MFMC_OK;
 }
 
-/* Fill the C-axis wrench of a result from its W-axis one with transfer radius r. */
+/* Fill the C-axis wrench of a result from its W-axis one with transfer radius r; a
+ * non-finite W value gives non-finite C values, which finish() replaces (with a warning). */
 static void transfer_to_c(mfmc_result *r, double gamma, double radius)
 {
-    mfmc_wrench w = {r->fx, r->fy, r->fz, r->mx, r->my, r->mz}, c;
-    if (mfmc_axes_w_to_c(&w, gamma, radius, &c) != MFMC_OK)
-        memset(&c, 0, sizeof c);
-    r->fxc = c.fx;
-    r->fyc = c.fy;
-    r->fzc = c.fz;
-    r->mxc = c.mx;
-    r->myc = c.my;
-    r->mzc = c.mz;
-    r->r_transfer = radius;
+    mfmc_result_w_to_c(r, sin(gamma), cos(gamma), radius);
 }
 
 /* The MF 5.2/6.x input of one point. */

@@ -10,6 +10,7 @@
 #include <math.h>
 
 #include "mfmc/mfmc.h"
+#include "rotate.h"
 
 /* The doubles of mfmc_result, in order (batch.c checks the count against mfmc_field). */
 #define MFMC_RESULT_DOUBLES(X)                                                          \
@@ -34,20 +35,37 @@ static inline void mfmc_result_mirror(mfmc_result *r, double mirror)
 }
 
 /* Replace every non-finite double by 0; returns 1 when one was replaced.  x - x is 0 for
- * a finite x and NaN for NaN or +-Inf, so one sum of them tells whether any was replaced
- * (kept in doubles, which the vectoriser handles better than a chain of int flags). */
+ * a finite x and NaN for NaN or +-Inf, so one sum of them tells whether any field needs
+ * it (kept in doubles, which the vectoriser handles better than a chain of int flags);
+ * only then are the fields rewritten, which a scalar call almost never has to do. */
 static inline int mfmc_result_sanitise(mfmc_result *r)
 {
     double acc = 0.0;
-#define MFMC_SANITISE_FIELD(f)                    \
-    {                                             \
-        const double d = r->f - r->f;             \
-        acc += d;                                 \
-        r->f = d == 0.0 ? r->f : 0.0;             \
-    }
+#define MFMC_SUM_FIELD(f) acc += r->f - r->f;
+    MFMC_RESULT_DOUBLES(MFMC_SUM_FIELD)
+#undef MFMC_SUM_FIELD
+    if (acc == 0.0)
+        return 0;
+#define MFMC_SANITISE_FIELD(f) r->f = (r->f - r->f == 0.0) ? r->f : 0.0;
     MFMC_RESULT_DOUBLES(MFMC_SANITISE_FIELD)
 #undef MFMC_SANITISE_FIELD
-    return !(acc == 0.0);
+    return 1;
+}
+
+/* Fill the C-axis wrench of a result from its W-axis one (C.28-C.33) with transfer radius
+ * radius; s and co are the sine and cosine of the camber. */
+static inline void mfmc_result_w_to_c(mfmc_result *r, double s, double co, double radius)
+{
+    const mfmc_wrench w = {r->fx, r->fy, r->fz, r->mx, r->my, r->mz};
+    mfmc_wrench c;
+    mfmc_rotate_w_to_c(&w, s, co, radius, &c);
+    r->fxc = c.fx;
+    r->fyc = c.fy;
+    r->fzc = c.fz;
+    r->mxc = c.mx;
+    r->myc = c.my;
+    r->mzc = c.mz;
+    r->r_transfer = radius;
 }
 
 #endif /* MFMC_RESULT_H */

@@ -10,13 +10,12 @@
 #include <string.h>
 
 #include "internal.h"
-#include "rotate.h"
+#include "result.h"
 
 MFMC_MF6_FN int mfmc_standard_steady(const mfmc_mf6_const *c, const mfmc_params *p,
                                      int family, const mfmc_mf_input *in, mfmc_result *r)
 {
     double s, co;
-    mfmc_wrench w, wc;
     int st;
 
     vm_sincos(in->gamma, &s, &co);
@@ -27,20 +26,7 @@ MFMC_MF6_FN int mfmc_standard_steady(const mfmc_mf6_const *c, const mfmc_params 
     r->h = r->rl * co;
     r->reo = p->UNLOADED_RADIUS;
     mfmc_rotate_t_to_w(r->my, r->mz, -s, co, &r->myt, &r->mzt); /* W -> T: (6.22-6.23) inverse */
-    w.fx = r->fx;
-    w.fy = r->fy;
-    w.fz = r->fz;
-    w.mx = r->mx;
-    w.my = r->my;
-    w.mz = r->mz;
-    mfmc_rotate_w_to_c(&w, s, co, r->rl, &wc); /* the legacy transfer with Rl */
-    r->fxc = wc.fx;
-    r->fyc = wc.fy;
-    r->fzc = wc.fz;
-    r->mxc = wc.mx;
-    r->myc = wc.my;
-    r->mzc = wc.mz;
-    r->r_transfer = r->rl;
+    mfmc_result_w_to_c(r, s, co, r->rl); /* the legacy transfer with Rl */
     /* the rolling-resistance coefficient of the W-axis My (A.22 form) */
     {
         /* (nested selects of doubles: a vectoriser-friendly form of fz > 0 && rl > 0) */
