@@ -29,9 +29,9 @@
  *   vm_cos     1.94 ulp  |x| <= 2^20 (idem)
  *   vm_sincos  1.07 ulp  |x| <= 2^20 (idem); not the same bits as vm_sin, vm_cos
  *   vm_tan     2.17 ulp  |x| <= 2^20; finite beyond
- *   vm_exp     0.99 ulp  whole range (subnormal results in units of 2^-1074)
+ *   vm_exp     0.81 ulp  whole range (subnormal results in units of 2^-1074)
  *   vm_log     1.98 ulp  whole range, subnormals included
- *   vm_pow     1.0 ulp   |y log x| <~ 20;  2.1 ulp |y log x| <~ 460;  11 ulp |y log x| <= 709
+ *   vm_pow     0.83 ulp  |y log x| <~ 20;  2.0 ulp |y log x| <~ 460;  11 ulp |y log x| <= 709
  *              (the error of the exponent, ~|y log x| 2^-59 absolute, is amplified by exp)
  *   vm_cbrt    0.95 ulp  whole range, subnormals included
  * Trigonometric caveat: the reduction is accurate to ~2^-99 absolute (|x| <= 2^20), so the
@@ -423,7 +423,11 @@ static inline double vm_exp_dd_(double x, double xl)
     double q0 = VM_EXP1 + VM_EXP2*r, q1 = VM_EXP3 + VM_EXP4*r, q2 = VM_EXP5 + VM_EXP6*r;
     double q3 = VM_EXP7 + VM_EXP8*r;
     double rr = ((q0 + q1*r2) + (q2 + q3*r2)*r4) + VM_EXP9*(r4*r4);
-    double y = 1.0 + (r + (VM_EXP0*r2 + r3*rr));
+    /* 1 + r split exactly (fast two-sum, |r| < 1) while the polynomial runs, so that only
+     * two additions follow its last product */
+    double s1 = 1.0 + r;
+    double e1r = (1.0 - s1) + r;
+    double y = s1 + ((e1r + VM_EXP0*r2) + r3*rr);
     /* k + 2048 from the significand bits of kb (wraps harmlessly for NaN) */
     uint64_t kk = vm_bits_(kb) - vm_bits_(VM_ROUND_) + 2048u;
     uint64_t e1 = (kk >> 1) - 1u;        /* biased exponent of 2^k1, k1 = floor(k/2) */
