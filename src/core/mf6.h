@@ -15,6 +15,7 @@
 #include <math.h>
 
 #include "mfmc/mfmc.h"
+#include "result.h"
 #include "vmath.h"
 
 /*
@@ -176,22 +177,9 @@ typedef struct mfmc_mf6_block_in {
 /* A block's results: the doubles of mfmc_result as arrays, in mfmc_result's order, then
  * flags, the status of mfmc_mf6_eval_point and whether the sanitiser replaced a value. */
 typedef struct mfmc_mf6_block_out {
-    double fx[MFMC_MF6_BLOCK], fy[MFMC_MF6_BLOCK], fz[MFMC_MF6_BLOCK];
-    double mx[MFMC_MF6_BLOCK], my[MFMC_MF6_BLOCK], mz[MFMC_MF6_BLOCK];
-    double kappa[MFMC_MF6_BLOCK], alpha[MFMC_MF6_BLOCK], gamma[MFMC_MF6_BLOCK];
-    double phit[MFMC_MF6_BLOCK], vx[MFMC_MF6_BLOCK], pressure[MFMC_MF6_BLOCK];
-    double re[MFMC_MF6_BLOCK], rho[MFMC_MF6_BLOCK], two_a[MFMC_MF6_BLOCK];
-    double t[MFMC_MF6_BLOCK], mux[MFMC_MF6_BLOCK], muy[MFMC_MF6_BLOCK];
-    double omega[MFMC_MF6_BLOCK], rl[MFMC_MF6_BLOCK], two_b[MFMC_MF6_BLOCK];
-    double mzr[MFMC_MF6_BLOCK], cx[MFMC_MF6_BLOCK], cy[MFMC_MF6_BLOCK];
-    double cz[MFMC_MF6_BLOCK], kya[MFMC_MF6_BLOCK], sigmax[MFMC_MF6_BLOCK];
-    double sigmay[MFMC_MF6_BLOCK], ikya[MFMC_MF6_BLOCK], kxk[MFMC_MF6_BLOCK];
-    double fxc[MFMC_MF6_BLOCK], fyc[MFMC_MF6_BLOCK], fzc[MFMC_MF6_BLOCK];
-    double mxc[MFMC_MF6_BLOCK], myc[MFMC_MF6_BLOCK], mzc[MFMC_MF6_BLOCK];
-    double myt[MFMC_MF6_BLOCK], mzt[MFMC_MF6_BLOCK], reo[MFMC_MF6_BLOCK];
-    double ua[MFMC_MF6_BLOCK], va[MFMC_MF6_BLOCK], ya[MFMC_MF6_BLOCK];
-    double h[MFMC_MF6_BLOCK], r_transfer[MFMC_MF6_BLOCK], fr[MFMC_MF6_BLOCK];
-    double du_dt[MFMC_MF6_BLOCK], dv_dt[MFMC_MF6_BLOCK];
+#define MFMC_MF6_BLOCK_FIELD(f) double f[MFMC_MF6_BLOCK];
+    MFMC_RESULT_DOUBLES(MFMC_MF6_BLOCK_FIELD)
+#undef MFMC_MF6_BLOCK_FIELD
     int flags[MFMC_MF6_BLOCK], status[MFMC_MF6_BLOCK], sanitised[MFMC_MF6_BLOCK];
 } mfmc_mf6_block_out;
 

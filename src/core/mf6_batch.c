@@ -13,8 +13,8 @@
  * point runs a bounded number of passes, flagging a lane that has not converged by then
  * (MFMC_FLAG_UNCONVERGED) so that batch.c evaluates that point with the scalar call.
  *
- * On x86-64 the kernel is built for the baseline, AVX2 and AVX-512; without contraction
- * (-ffp-contract=off, src/CMakeLists.txt) every one of them gives the same doubles.
+ * On x86-64 the kernels are built for AVX2 and AVX-512; without contraction
+ * (-ffp-contract=off, src/CMakeLists.txt) both give the scalar call's doubles.
  */
 #if defined(__GNUC__)
 #define MFMC_MF6_FN static inline __attribute__((always_inline, unused))
