@@ -208,8 +208,11 @@ static inline double vm_atan(double x)
     double q2 = VM_ATAN4 + VM_ATAN5*u, q3 = VM_ATAN6 + VM_ATAN7*u;
     double q4 = VM_ATAN8 + VM_ATAN9*u;
     double h0 = q0 + q1*u2, h1 = q2 + q3*u2, h2 = q4 + VM_ATAN10*u2;
-    double p = (h0 + h1*u4) + h2*(u4*u4);
-    double tail = t3*p;
+    /* t^3 P distributed over the three parts: the products t^3 u^4, t^3 u^8 are ready
+     * before h0..h2, so one multiply-add fewer follows them (the extra roundings are of
+     * terms <= t^3/3, below 0.03 ulp of the result) */
+    double t7 = t3*u4;
+    double tail = (t3*h0 + t7*h1) + (t7*u4)*h2;
     /* two-sum bh + t: s + e == bh + t exactly */
     double s = bh + t;
     double bv = s - t;
