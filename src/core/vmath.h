@@ -570,7 +570,10 @@ static inline double vm_cbrt(double x)
     double yn = ys - (ys*ys*ys - as)/(3.0*ys*ys);
     yn = big ? yn*0x1p18 : small ? yn*0x1p-18 : yn;
     double r = regular ? yn : (a == 0.0 ? 0.0 : a);
-    return vm_copysign_(r, x);
+    /* the bit form, not vm_copysign_: with the builtin here gcc stopped inlining vm_pow
+     * into the batch kernel (src/core/mf6_batch.c: a call per lane, 5x slower there);
+     * cbrt's last operation is not on a latency-critical chain */
+    return vm_double_(vm_bits_(r) | (vm_bits_(x) & VM_SIGN_));
 }
 
 #endif
