@@ -1,8 +1,10 @@
 # cmake -P script: the batch kernel object (src/core/mf6_batch.c) really holds vector code.
 # Counts packed-double divisions on 256-bit (AVX2) and 512-bit (AVX-512) registers in the
 # disassembly: each kernel divides in every lane (the atan and tan quotients, the Magic
-# Formula's B = K/(C D)), so none means the loop was not vectorised.  -D OBJDUMP, -D OBJS
-# (the core's objects, separated by '|').
+# Formula's B = K/(C D)), so none means the loop was not vectorised.  And it requires that
+# the object calls nothing: a stage or vmath kernel left out of line is called once per
+# lane (it happened once: vm_pow, and the batch fell from 5.4 to 1.1 M points/s while the
+# results stayed right).  -D OBJDUMP, -D OBJS (the core's objects, separated by '|').
 string(REPLACE "|" ";" objs "${OBJS}")
 set(obj "")
 foreach(o ${objs})
@@ -25,4 +27,10 @@ list(LENGTH zmm n_zmm)
 message("mf6_batch.c: ${n_ymm} packed divisions on ymm (AVX2), ${n_zmm} on zmm (AVX-512)")
 if(n_ymm EQUAL 0 OR n_zmm EQUAL 0)
   message(FATAL_ERROR "the batch kernel is not vectorised for AVX2 and AVX-512")
+endif()
+string(REGEX MATCHALL "\n[ \t]*[0-9a-f]+:[ \t]+call[^\n]*" calls "${asm}")
+list(LENGTH calls n_calls)
+message("mf6_batch.c: ${n_calls} call instructions")
+if(NOT n_calls EQUAL 0)
+  message(FATAL_ERROR "the batch kernel calls out of line (not all inlined):${calls}")
 endif()
