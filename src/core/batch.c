@@ -10,7 +10,6 @@
  * mfmc_eval_steady / mfmc_eval_wheel.  The wanted output fields are listed once per call
  * so the scatter does not test every field of every point.
  */
-#include <math.h>
 #include <stddef.h>
 #include <string.h>
 
@@ -102,21 +101,27 @@ static void fold(int *total, size_t *nfail, int st)
 
 static double opt_at(const double *a, size_t i) { return a ? a[i] : 0.0; }
 
+/* The scalar input of point i. */
+static void steady_input_at(const mfmc_steady_batch *in, size_t i, mfmc_steady_input *p)
+{
+    memset(p, 0, sizeof *p);
+    p->fz = in->fz[i];
+    p->kappa = in->kappa[i];
+    p->alpha = in->alpha[i];
+    p->gamma = in->gamma[i];
+    p->vx = in->vx[i];
+    p->phit = opt_at(in->phit, i);
+    p->pressure = opt_at(in->pressure, i);
+    p->omega = opt_at(in->omega, i);
+    p->has_omega = in->omega != NULL;
+}
+
 /* Point i through the scalar call. */
 static int steady_scalar(mfmc_tyre *t, const mfmc_options *opt, const mfmc_steady_batch *in,
                          size_t i, mfmc_result *r)
 {
     mfmc_steady_input p;
-    memset(&p, 0, sizeof p);
-    p.fz = in->fz[i];
-    p.kappa = in->kappa[i];
-    p.alpha = in->alpha[i];
-    p.gamma = in->gamma[i];
-    p.vx = in->vx[i];
-    p.phit = opt_at(in->phit, i);
-    p.pressure = opt_at(in->pressure, i);
-    p.omega = opt_at(in->omega, i);
-    p.has_omega = in->omega != NULL;
+    steady_input_at(in, i, &p);
     return mfmc_eval_steady(t, opt, &p, r);
 }
 
@@ -133,15 +138,6 @@ static int steady_vectorised(mfmc_tyre *t, const mfmc_options *opt, mfmc_setup *
     return s->model == MFMC_MODEL_STANDARD && s->use_mode / 100 == 1 && s->use_mode % 10 == 1;
 }
 
-/* The checks of mfmc_eval_steady that depend on the point (evaluate.c, begin). */
-static int steady_point_ok(const mfmc_mf6_block_in *b, size_t j, int has_omega)
-{
-    return isfinite(b->fz[j]) && isfinite(b->kappa[j]) && isfinite(b->alpha[j]) &&
-           isfinite(b->gamma[j]) && isfinite(b->vx[j]) && isfinite(b->phit[j]) &&
-           isfinite(b->pressure[j]) && (!has_omega || isfinite(b->omega[j])) &&
-           b->pressure[j] >= 0.0 && fabs(b->gamma[j]) <= MFMC_GAMMA_MAX;
-}
-
 /* Points [i0, i0 + m) through the kernel; the points it hands back through the scalar call. */
 static void steady_block(mfmc_tyre *t, const mfmc_options *opt, const mfmc_setup *s,
                          const mfmc_steady_batch *in, size_t i0, size_t m,
@@ -150,33 +146,22 @@ static void steady_block(mfmc_tyre *t, const mfmc_options *opt, const mfmc_setup
 {
     mfmc_mf6_block_in b;
     mfmc_mf6_block_out o;
-    const int has_omega = in->omega != NULL;
     int ok[MFMC_MF6_BLOCK];
 
-    for (size_t j = 0; j < m; j++) {
-        size_t i = i0 + j;
-        b.fz[j] = in->fz[i];
-        b.kappa[j] = in->kappa[i];
-        b.alpha[j] = in->alpha[i];
-        b.gamma[j] = in->gamma[i];
-        b.vx[j] = in->vx[i];
-        b.phit[j] = opt_at(in->phit, i);
-        b.pressure[j] = opt_at(in->pressure, i);
-        b.omega[j] = opt_at(in->omega, i);
-        b.has_omega[j] = has_omega;
-        ok[j] = steady_point_ok(&b, j, has_omega);
-    }
     /* the kernel always runs a whole block: the lanes past the end repeat the last point */
-    for (size_t j = m; j < MFMC_MF6_BLOCK; j++) {
-        b.fz[j] = b.fz[m - 1];
-        b.kappa[j] = b.kappa[m - 1];
-        b.alpha[j] = b.alpha[m - 1];
-        b.gamma[j] = b.gamma[m - 1];
-        b.vx[j] = b.vx[m - 1];
-        b.phit[j] = b.phit[m - 1];
-        b.pressure[j] = b.pressure[m - 1];
-        b.omega[j] = b.omega[m - 1];
-        b.has_omega[j] = has_omega;
+    for (size_t j = 0; j < MFMC_MF6_BLOCK; j++) {
+        mfmc_steady_input p;
+        steady_input_at(in, i0 + (j < m ? j : m - 1), &p);
+        b.fz[j] = p.fz;
+        b.kappa[j] = p.kappa;
+        b.alpha[j] = p.alpha;
+        b.gamma[j] = p.gamma;
+        b.vx[j] = p.vx;
+        b.phit[j] = p.phit;
+        b.pressure[j] = p.pressure;
+        b.omega[j] = p.omega;
+        b.has_omega[j] = p.has_omega;
+        ok[j] = mfmc_steady_input_ok(&p);
     }
     mfmc_mf6_steady_block(&t->mf6, &t->p, t->family, s->use_mode, s->mirror, &b, &o);
     for (size_t j = 0; j < m; j++) {

@@ -229,6 +229,12 @@ static int finite_steady(const mfmc_steady_input *in)
            isfinite(in->pressure) && (!in->has_omega || isfinite(in->omega));
 }
 
+int mfmc_steady_input_ok(const mfmc_steady_input *in)
+{
+    /* the point checks of begin() below, without their messages */
+    return finite_steady(in) && !(in->pressure < 0.0) && !(fabs(in->gamma) > MFMC_GAMMA_MAX);
+}
+
 /* The checks shared by both levels, then the setup of the call. */
 static int begin(mfmc_tyre *t, const mfmc_options *opt, const char *name, int have_io,
                  int finite, double pressure, double gamma, mfmc_setup *s)
@@ -261,23 +267,6 @@ static int finish(mfmc_tyre *t, const mfmc_setup *s, int st, mfmc_result *tmp,
     return st;
 }
 
-/* The MF 5.2/6.x input of a steady-state point (alpha, gamma, phit mirrored). */
-static void standard_input(const mfmc_steady_input *in, const mfmc_setup *s, double alpha,
-                           double gamma, double phit, mfmc_mf_input *mi)
-{
-    memset(mi, 0, sizeof *mi);
-    mi->fz = in->fz;
-    mi->kappa = in->kappa;
-    mi->alpha = alpha;
-    mi->gamma = gamma;
-    mi->vx = in->vx;
-    mi->phit = phit;
-    mi->pressure = in->pressure;
-    mi->omega = in->omega;
-    mi->has_omega = in->has_omega;
-    mi->use_mode = s->use_mode;
-}
-
 int mfmc_eval_steady(mfmc_tyre *t, const mfmc_options *opt, const mfmc_steady_input *in,
                      mfmc_result *out)
 {
@@ -292,14 +281,14 @@ int mfmc_eval_steady(mfmc_tyre *t, const mfmc_options *opt, const mfmc_steady_in
                in ? in->pressure : 0.0, in ? in->gamma : 0.0, &s);
     if (st != MFMC_OK)
         return st;
-    memset(&r, 0, sizeof r);
     alpha = in->alpha * s.mirror;
     gamma = in->gamma * s.mirror;
     phit = in->phit * s.mirror;
 
-    if (s.model == MFMC_MODEL_STANDARD) {
+    if (s.model == MFMC_MODEL_STANDARD) { /* mfmc_standard_steady clears r itself */
         mfmc_mf_input mi;
-        standard_input(in, &s, alpha, gamma, phit, &mi);
+        mf6_input(&s, in->fz, in->kappa, alpha, gamma, in->vx, phit, in->pressure,
+                  in->omega, in->has_omega, &mi);
         st = mfmc_mf6_check(t->family, &mi);
         if (st == MFMC_OK)
             st = mfmc_standard_steady(&t->mf6, &t->p, t->family, &mi, &r);
@@ -311,6 +300,7 @@ int mfmc_eval_steady(mfmc_tyre *t, const mfmc_options *opt, const mfmc_steady_in
         double rho = mfmc_vertical_deflection(&t->g, improved, gamma, fz);
         double cz, re;
         mfmc_contact c;
+        memset(&r, 0, sizeof r);
         mfmc_contact_from_deflection(&t->g, improved, gamma, rho, &c);
         mfmc_vertical_elastic(&t->g, improved, gamma, rho, &cz);
         re = mfmc_rolling_radius(&t->g, &t->p, improved, gamma, rho, c.reo);

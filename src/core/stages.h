@@ -21,6 +21,10 @@ typedef struct mfmc_setup {
  * MFMC_OK, or the error with the handle's message set. */
 int mfmc_eval_resolve(mfmc_tyre *t, const mfmc_options *opt, mfmc_setup *s);
 
+/* Whether a steady-state input passes the point checks of mfmc_eval_steady (finite,
+ * pressure >= 0, |gamma| <= MFMC_GAMMA_MAX); the failing call names the problem. */
+int mfmc_steady_input_ok(const mfmc_steady_input *in);
+
 /* |gamma| must stay below 90 degrees: the wheel would lie flat on the road. */
 #define MFMC_GAMMA_MAX 1.5620696805349486 /* 89.5 degrees */
 
