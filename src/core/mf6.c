@@ -22,7 +22,8 @@
 /* 2^-52, added by MFeval to a user-supplied omega (RE-5, Q-14). */
 #define MF6_EPS52 2.220446049250313e-16
 
-MFMC_MF6_FN int mfmc_mf6_prepare(mfmc_mf6_const *c, const mfmc_params *p, char *errbuf, size_t errlen)
+MFMC_MF6_FN int mfmc_mf6_prepare(mfmc_mf6_const *c, const mfmc_params *p, char *errbuf,
+                                 size_t errlen)
 {
     double k, disc;
 

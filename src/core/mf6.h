@@ -123,7 +123,8 @@ typedef struct mfmc_mf6_mz0_out {
 
 /* Derive the constants (called by mfmc_tyre_create); returns MFMC_OK or MFMC_EPARAM with
  * a message in errbuf naming the key. */
-MFMC_MF6_FN int mfmc_mf6_prepare(mfmc_mf6_const *c, const mfmc_params *p, char *errbuf, size_t errlen);
+MFMC_MF6_FN int mfmc_mf6_prepare(mfmc_mf6_const *c, const mfmc_params *p, char *errbuf,
+                                 size_t errlen);
 
 /* Evaluate one point exactly as MFeval 4.3.1 does (row-wise): fills every MFeval column
  * (the first MFMC_RESULT_MFEVAL_COLUMNS fields of *out, ikya = 0) and out->flags; no
@@ -216,7 +217,8 @@ MFMC_MF6_FN double mfmc_mf6_re(const mfmc_params *p, const mfmc_mf6_point *pt, d
 MFMC_MF6_FN double mfmc_mf6_re_defl(const mfmc_params *p, const mfmc_mf6_point *pt);
 
 /* TS-6 ... TS-14: the turn-slip factors that do not depend on gamma* (needs pt->phi). */
-MFMC_MF6_FN void mfmc_mf6_turnslip(const mfmc_mf6_const *c, const mfmc_params *p, mfmc_mf6_point *pt);
+MFMC_MF6_FN void mfmc_mf6_turnslip(const mfmc_mf6_const *c, const mfmc_params *p,
+                                   mfmc_mf6_point *pt);
 
 /* FX0-4 Kxk (needs pt->fz, dfz, dpi) and FY0-1 Kya at camber gs (pt->fz, dpi, zeta3):
  * the slip stiffnesses, used by Fx0 / Fy0 and by the relaxation lengths (RX-3). */
@@ -225,15 +227,18 @@ MFMC_MF6_FN double mfmc_mf6_kya(const mfmc_mf6_const *c, const mfmc_params *p,
                                 const mfmc_mf6_point *pt, double gs);
 
 /* §3.1 Fx0 (FX0-1 ... FX0-12). */
-MFMC_MF6_FN void mfmc_mf6_fx0(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
+MFMC_MF6_FN void mfmc_mf6_fx0(const mfmc_mf6_const *c, const mfmc_params *p,
+                              const mfmc_mf6_point *pt,
                   mfmc_mf6_fx0_out *o);
 
 /* §3.2 Fy0 at camber gs (gamma*; the main call passes pt->gs, Mz's Fy0|gamma=0 passes 0). */
-MFMC_MF6_FN void mfmc_mf6_fy0(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
+MFMC_MF6_FN void mfmc_mf6_fy0(const mfmc_mf6_const *c, const mfmc_params *p,
+                              const mfmc_mf6_point *pt,
                   double gs, mfmc_mf6_fy0_out *o);
 
 /* §3.3 Mz0 coefficients from the main Fy0 call. */
-MFMC_MF6_FN void mfmc_mf6_mz0(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
+MFMC_MF6_FN void mfmc_mf6_mz0(const mfmc_mf6_const *c, const mfmc_params *p,
+                              const mfmc_mf6_point *pt,
                   const mfmc_mf6_fy0_out *fy0, mfmc_mf6_mz0_out *o);
 
 /* §3.1, §3.2 (Fy0 at pt->gs) and §4.1, §4.2: the combined forces Fx = Gxa Fx0 (FXC-8)
@@ -261,9 +266,11 @@ MFMC_MF6_FN double mfmc_mf6_cr_arg(const mfmc_params *p, const mfmc_mf6_point *p
 #define MFMC_MF6_CR_ARG_MAX 1.0e4
 
 /* MX-1, MX-2 (fy combined) and MY-1 ... MY-7 (fx combined). */
-MFMC_MF6_FN double mfmc_mf6_mx(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
+MFMC_MF6_FN double mfmc_mf6_mx(const mfmc_mf6_const *c, const mfmc_params *p,
+                               const mfmc_mf6_point *pt,
                    double fy);
-MFMC_MF6_FN double mfmc_mf6_my(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
+MFMC_MF6_FN double mfmc_mf6_my(const mfmc_mf6_const *c, const mfmc_params *p,
+                               const mfmc_mf6_point *pt,
                    double fx);
 
 /* §8 vertical: rho, Rl, Cz (fx, fy combined).  Returns 1 when a finite-value rule of
@@ -277,9 +284,11 @@ MFMC_MF6_FN double mfmc_mf6_fz62(const mfmc_mf6_const *c, const mfmc_params *p,
                      const mfmc_mf6_point *pt, double fx, double fy, double r, double *rhoz);
 
 /* §9.1 contact patch 2a, 2b and §9.2 carcass stiffnesses and relaxation lengths. */
-MFMC_MF6_FN void mfmc_mf6_patch(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
+MFMC_MF6_FN void mfmc_mf6_patch(const mfmc_mf6_const *c, const mfmc_params *p,
+                                const mfmc_mf6_point *pt,
                     double *two_a, double *two_b);
-MFMC_MF6_FN void mfmc_mf6_relax(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
+MFMC_MF6_FN void mfmc_mf6_relax(const mfmc_mf6_const *c, const mfmc_params *p,
+                                const mfmc_mf6_point *pt,
                     double kxk, double kya, double *cx, double *cy, double *sigmax,
                     double *sigmay);
 

@@ -1,6 +1,7 @@
 /*
  * mf6_batch.c -- the vectorised steady-state kernel of the standard model (MF 5.2 and 6.1
- * in use modes 111 and 121: input limits, no turn slip), run by mfmc_eval_steady_batch (batch.c) one block of points at a time.
+ * in use modes 111 and 121: input limits, no turn slip), run by mfmc_eval_steady_batch
+ * (batch.c) one block of points at a time.
  *
  * This translation unit compiles the very source of the scalar path once more -- mf6.c,
  * mf6_slip.c, mf6_vertical.c and standard.c, included below -- with every stage as an

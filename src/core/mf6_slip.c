@@ -47,7 +47,8 @@ MFMC_MF6_LOCAL double kyg0_of(const mfmc_mf6_const *c, const mfmc_params *p,
     return fz * (p->PKY6 + p->PKY7 * dfz) * (1.0 + p->PPY5 * pt->dpi) * p->LKYC;
 }
 
-MFMC_MF6_FN void mfmc_mf6_turnslip(const mfmc_mf6_const *c, const mfmc_params *p, mfmc_mf6_point *pt)
+MFMC_MF6_FN void mfmc_mf6_turnslip(const mfmc_mf6_const *c, const mfmc_params *p,
+                                   mfmc_mf6_point *pt)
 {
     const double r0 = p->UNLOADED_RADIUS, dfz = pt->dfz, phi = pt->phi;
     const double r0phi = r0 * fabs(phi);
@@ -109,7 +110,8 @@ MFMC_MF6_FN double mfmc_mf6_kya(const mfmc_mf6_const *c, const mfmc_params *p,
            pt->zeta3 * p->LKY;
 }
 
-MFMC_MF6_FN void mfmc_mf6_fx0(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
+MFMC_MF6_FN void mfmc_mf6_fx0(const mfmc_mf6_const *c, const mfmc_params *p,
+                              const mfmc_mf6_point *pt,
                   mfmc_mf6_fx0_out *o)
 {
     const double fz = pt->fz, dfz = pt->dfz, dpi = pt->dpi, g = pt->gamma;
@@ -140,7 +142,8 @@ MFMC_MF6_FN void mfmc_mf6_fx0(const mfmc_mf6_const *c, const mfmc_params *p, con
         o->fx0 = -o->fx0;
 }
 
-MFMC_MF6_FN void mfmc_mf6_fy0(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
+MFMC_MF6_FN void mfmc_mf6_fy0(const mfmc_mf6_const *c, const mfmc_params *p,
+                              const mfmc_mf6_point *pt,
                   double gs, mfmc_mf6_fy0_out *o)
 {
     const double fz = pt->fz, dfz = pt->dfz, dpi = pt->dpi;
@@ -174,7 +177,8 @@ MFMC_MF6_FN void mfmc_mf6_fy0(const mfmc_mf6_const *c, const mfmc_params *p, con
              (1.0 - p->PDY3 * gs2) * p->LMUY;                                /* FY0-9 */
     o->dy = o->muy * fz * pt->zeta2;                                         /* FY0-10 */
     o->ey = (p->PEY1 + p->PEY2 * dfz) *
-            (1.0 + p->PEY5 * gs2 - (p->PEY3 + p->PEY4 * gs) * mfmc_mf6_sgnp(ay)) * p->LEY; /* FY0-11 */
+            (1.0 + p->PEY5 * gs2 - (p->PEY3 + p->PEY4 * gs) * mfmc_mf6_sgnp(ay)) *
+            p->LEY;                                                          /* FY0-11 */
     if (pt->limits && o->ey > 1.0)
         o->ey = 1.0;
     o->by = o->kya / (o->cy * o->dy + MF6_EPS * mfmc_mf6_sgnp(o->dy));                /* FY0-12 */
@@ -185,7 +189,8 @@ MFMC_MF6_FN void mfmc_mf6_fy0(const mfmc_mf6_const *c, const mfmc_params *p, con
         o->muy = 0.0;
 }
 
-MFMC_MF6_FN void mfmc_mf6_mz0(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
+MFMC_MF6_FN void mfmc_mf6_mz0(const mfmc_mf6_const *c, const mfmc_params *p,
+                              const mfmc_mf6_point *pt,
                   const mfmc_mf6_fy0_out *fy0, mfmc_mf6_mz0_out *o)
 {
     const double dfz = pt->dfz, dpi = pt->dpi, g = pt->gamma, gs = pt->gs;

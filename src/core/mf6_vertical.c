@@ -7,7 +7,8 @@
 
 #include "internal.h"
 
-MFMC_MF6_FN double mfmc_mf6_mx(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
+MFMC_MF6_FN double mfmc_mf6_mx(const mfmc_mf6_const *c, const mfmc_params *p,
+                               const mfmc_mf6_point *pt,
                    double fy)
 {
     const double g = pt->gamma, r0 = p->UNLOADED_RADIUS;
@@ -39,7 +40,8 @@ MFMC_MF6_FN double mfmc_mf6_mx(const mfmc_mf6_const *c, const mfmc_params *p, co
     }
 }
 
-MFMC_MF6_FN double mfmc_mf6_my(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
+MFMC_MF6_FN double mfmc_mf6_my(const mfmc_mf6_const *c, const mfmc_params *p,
+                               const mfmc_mf6_point *pt,
                    double fx)
 {
     const double vx = pt->vx, r0 = p->UNLOADED_RADIUS, kin = pt->kappa_in;
@@ -255,7 +257,8 @@ MFMC_MF6_FN int mfmc_mf6_vertical(const mfmc_mf6_const *c, const mfmc_params *p,
     }
 }
 
-MFMC_MF6_FN void mfmc_mf6_patch(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
+MFMC_MF6_FN void mfmc_mf6_patch(const mfmc_mf6_const *c, const mfmc_params *p,
+                                const mfmc_mf6_point *pt,
                     double *two_a, double *two_b)
 {
     const double r0 = p->UNLOADED_RADIUS, w = p->WIDTH, czp = pt->czp;
@@ -279,7 +282,8 @@ MFMC_MF6_FN void mfmc_mf6_patch(const mfmc_mf6_const *c, const mfmc_params *p, c
     }
 }
 
-MFMC_MF6_FN void mfmc_mf6_relax(const mfmc_mf6_const *c, const mfmc_params *p, const mfmc_mf6_point *pt,
+MFMC_MF6_FN void mfmc_mf6_relax(const mfmc_mf6_const *c, const mfmc_params *p,
+                                const mfmc_mf6_point *pt,
                     double kxk, double kya, double *cx, double *cy, double *sigmax,
                     double *sigmay)
 {
