@@ -83,6 +83,16 @@ static void cols_alloc(cols *c, size_t n)
     assert_non_null(c->flags);
 }
 
+/* The batch outputs pointing into c: the fields with want[f] set, status and flags. */
+static void cols_bind(cols *c, const int *want, mfmc_batch_out *out)
+{
+    memset(out, 0, sizeof *out);
+    for (int f = 0; f < MFMC_FIELD_COUNT; f++)
+        out->field[f] = want[f] ? c->v[f] : NULL;
+    out->status = c->status;
+    out->flags = c->flags;
+}
+
 static void cols_free(cols *c)
 {
     for (int f = 0; f < MFMC_FIELD_COUNT; f++)
@@ -174,15 +184,11 @@ static void run_steady(const hconfig *cfg, mfmc_tyre *t, int want_set)
         in.vx = vx;
         in.omega = pass ? omega : NULL;
         cols_alloc(&c, NSTEADY);
-        memset(&out, 0, sizeof out);
-        for (int f = 0; f < MFMC_FIELD_COUNT; f++) {
+        for (int f = 0; f < MFMC_FIELD_COUNT; f++)
             want[f] = want_set == 0 ||
                       (want_set == 1 && (f == MFMC_FIELD_FX || f == MFMC_FIELD_FY ||
                                          f == MFMC_FIELD_MZ));
-            out.field[f] = want[f] ? c.v[f] : NULL;
-        }
-        out.status = c.status;
-        out.flags = c.flags;
+        cols_bind(&c, want, &out);
         total = mfmc_eval_steady_batch(t, &o, NSTEADY, &in, &out, &nfail);
         MFMC_CHECK_STATUS(cfg->id, total, expect_total);
         assert_int_equal(nfail, expect_fail);
@@ -242,13 +248,9 @@ static void run_wheel(const hconfig *cfg, mfmc_tyre *t, int transient)
     in.u = transient ? u : NULL;
     in.v = transient ? v : NULL;
     cols_alloc(&c, NWHEEL);
-    memset(&out, 0, sizeof out);
-    for (int f = 0; f < MFMC_FIELD_COUNT; f++) {
+    for (int f = 0; f < MFMC_FIELD_COUNT; f++)
         want[f] = 1;
-        out.field[f] = c.v[f];
-    }
-    out.status = c.status;
-    out.flags = c.flags;
+    cols_bind(&c, want, &out);
     (void)mfmc_eval_wheel_batch(t, &o, NWHEEL, &in, &out, &nfail);
     assert_int_equal(nfail, expect_fail);
     compare(cfg->id, ids, NWHEEL, &c, want, ref, ref_st);
@@ -360,11 +362,7 @@ static void test_vector_random(void **state)
                         ids[i] = "random point";
                     }
                     cols_alloc(&c, NRANDOM);
-                    memset(&out, 0, sizeof out);
-                    for (int f = 0; f < MFMC_FIELD_COUNT; f++)
-                        out.field[f] = c.v[f];
-                    out.status = c.status;
-                    out.flags = c.flags;
+                    cols_bind(&c, want, &out);
                     (void)mfmc_eval_steady_batch(t, &o, NRANDOM, &in, &out, &nfail);
                     snprintf(id, sizeof id, "batch r %s mode %d side %d variant %d",
                              files[k], modes[m], sides[sd], variant);
