@@ -19,11 +19,11 @@ target_include_directories(mfmc_layer_obj PRIVATE ${PROJECT_SOURCE_DIR}/include)
 # Value-safe code generation for the core: no contraction into FMA (so that every build,
 # scalar or vectorised, rounds the same way), no errno from libm (sqrt inlines) and no
 # trapping floating point (branches may become selects).  None of them changes a result.
+# '#pragma omp simd' (the vectorised batch, the curves of one point) is honoured without
+# OpenMP itself.
 target_compile_options(mfmc_core_obj PRIVATE
-  $<$<C_COMPILER_ID:GNU,Clang>:-ffp-contract=off -fno-math-errno -fno-trapping-math>)
-# The vectorised batch kernel (mf6_batch.c): honour its '#pragma omp simd' without OpenMP.
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/core/mf6_batch.c PROPERTIES
-  COMPILE_OPTIONS "$<$<C_COMPILER_ID:GNU,Clang>:-fopenmp-simd>")
+  $<$<C_COMPILER_ID:GNU,Clang>:-ffp-contract=off -fno-math-errno -fno-trapping-math
+  -fopenmp-simd>)
 foreach(t mfmc_core_obj mfmc_layer_obj)
   set_target_properties(${t} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_link_libraries(${t} PRIVATE mfmc_warnings)

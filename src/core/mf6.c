@@ -283,17 +283,33 @@ MFMC_MF6_LOCAL double finite_or_zero(double x, int *bad)
 }
 
 MFMC_MF6_FN void mfmc_mf6_forces(const mfmc_mf6_const *c, const mfmc_params *p,
-                                  const mfmc_mf6_point *pt, mfmc_mf6_fx0_out *fx0,
-                                  mfmc_mf6_fy0_out *fy0, double *gxa, double *gyk,
-                                  double *svyk, double *fx, double *fy)
+                                 const mfmc_mf6_point *pt, mfmc_mf6_fx0_out *fx0,
+                                 mfmc_mf6_fy0_out *fy0, mfmc_mf6_fy0_out *fy0g0, double *gxa,
+                                 double *gyk, double *svyk, double *fx, double *fy)
 {
-    /* §3 pure slip */
-    mfmc_mf6_fx0(c, p, pt, fx0);
-    mfmc_mf6_fy0(c, p, pt, pt->gs, fy0);
-    /* §4.1, §4.2 combined forces */
-    *gxa = mfmc_mf6_gxa(p, pt);
+    mfmc_mf6_curves k;
+
+    /* §3 pure slip and §4.1, §4.2 up to their curves */
+    mfmc_mf6_fx0_setup(c, p, pt, fx0, &k);
+    mfmc_mf6_fy0_setup(c, p, pt, pt->gs, fy0, &k, MFMC_MF6_CURVE_FY0);
+    if (fy0g0)
+        mfmc_mf6_fy0_setup(c, p, pt, 0.0, fy0g0, &k, MFMC_MF6_CURVE_FY0G0);
+    else
+        k.b[MFMC_MF6_CURVE_FY0G0] = k.c[MFMC_MF6_CURVE_FY0G0] = k.e[MFMC_MF6_CURVE_FY0G0] =
+            k.x[MFMC_MF6_CURVE_FY0G0] = 0.0;
+    mfmc_mf6_gxa_setup(p, pt, &k);
+    mfmc_mf6_gyk_setup(p, pt, fy0->muy, svyk, &k);
+    k.b[MFMC_MF6_CURVE_UNUSED] = k.c[MFMC_MF6_CURVE_UNUSED] = k.e[MFMC_MF6_CURVE_UNUSED] =
+        k.x[MFMC_MF6_CURVE_UNUSED] = 0.0;
+    /* the seven curves side by side */
+    mfmc_mf6_curves_run(&k);
+    mfmc_mf6_fx0_finish(pt, &k, fx0);
+    mfmc_mf6_fy0_finish(pt, &k, MFMC_MF6_CURVE_FY0, fy0);
+    if (fy0g0)
+        mfmc_mf6_fy0_finish(pt, &k, MFMC_MF6_CURVE_FY0G0, fy0g0);
+    *gxa = mfmc_mf6_gxa_finish(p, &k);
     *fx = *gxa * fx0->fx0;                                        /* FXC-8 */
-    *gyk = mfmc_mf6_gyk(p, pt, fy0->muy, svyk);
+    *gyk = mfmc_mf6_gyk_finish(p, pt, &k);
     *fy = *gyk * fy0->fy0 + *svyk;                                /* FYC-11 */
 }
 
@@ -308,7 +324,7 @@ MFMC_MF6_FN int mfmc_mf6_eval_forces(const mfmc_mf6_const *c, const mfmc_params 
     int bad = 0;
 
     mfmc_mf6_point_init(c, p, family, in, &pt);
-    mfmc_mf6_forces(c, p, &pt, &fx0, &fy0, &gxa, &gyk, &svyk, &x, &y);
+    mfmc_mf6_forces(c, p, &pt, &fx0, &fy0, NULL, &gxa, &gyk, &svyk, &x, &y);
     /* §10: as mfmc_mf6_eval_point stores them */
     *fx = finite_or_zero(x, &bad);
     *fy = finite_or_zero(y, &bad);
@@ -356,8 +372,10 @@ MFMC_MF6_FN int mfmc_mf6_eval_point(const mfmc_mf6_const *c, const mfmc_params *
 
     mfmc_mf6_point_init(c, p, family, in, &pt);
 
-    /* §3.1, §3.2 pure slip and §4.1, §4.2 combined forces (FXC-8, FYC-11) */
-    mfmc_mf6_forces(c, p, &pt, &fx0, &fy0, &gxa, &gyk, &svyk, &fx, &fy);
+    /* §3.1, §3.2 pure slip and §4.1, §4.2 combined forces (FXC-8, FYC-11), and the Fy0
+     * at gamma* = 0 of MZC-5 (MF 6.x) */
+    mfmc_mf6_forces(c, p, &pt, &fx0, &fy0, family == MFMC_FAMILY_MF52 ? NULL : &fy0g0, &gxa,
+                    &gyk, &svyk, &fx, &fy);
     /* §3.3 */
     mfmc_mf6_mz0(c, p, &pt, &fy0, &mz0);
 
@@ -395,11 +413,10 @@ MFMC_MF6_FN int mfmc_mf6_eval_point(const mfmc_mf6_const *c, const mfmc_params *
     if (family == MFMC_FAMILY_MF52) {
         mz = -t * (fy - svyk) + mzr + s * fx;                     /* MZC-8, MF52 */
     } else {
-        /* MZC-5: Fy' = Gyk Fy0|gamma*=0 (turn slip kept on, Q-5) */
+        /* MZC-5: Fy' = Gyk Fy0|gamma*=0 (turn slip kept on, Q-5; Fy0|gamma*=0 from
+         * mfmc_mf6_forces, the main call's own at gamma* = 0) */
         if (pt.gs == 0.0)
             fy0g0 = fy0;
-        else
-            mfmc_mf6_fy0(c, p, &pt, 0.0, &fy0g0);
         mz = -t * (gyk * fy0g0.fy0) + mzr + s * fx;               /* MZC-8, MF6x */
     }
 

@@ -114,6 +114,31 @@ typedef struct mfmc_mf6_fx0_out {
     double fx0, kxk, mux, bx, cx, dx, ex, shx, svx;
 } mfmc_mf6_fx0_out;
 
+/*
+ * The Magic Formula curves of a point's forces, sin or cos of C atan(Bx - E (Bx - atan Bx))
+ * (MFsin, MFcos of §0 without D), by slot: Fx0 (FX0-11), Fy0 (FY0-13), Fy0 at gamma* = 0
+ * (MZC-5), Gxa and Gxa0 (FXC-6, FXC-7), Gyk and Gyk0 (FYC-8, FYC-9); the sines first.
+ * None depends on another's value, so they are evaluated together (mfmc_mf6_curves_run).
+ */
+enum {
+    MFMC_MF6_CURVE_FX0,
+    MFMC_MF6_CURVE_FY0,
+    MFMC_MF6_CURVE_FY0G0,
+    MFMC_MF6_CURVE_GXA,
+    MFMC_MF6_CURVE_GXA0,
+    MFMC_MF6_CURVE_GYK,
+    MFMC_MF6_CURVE_GYK0,
+    MFMC_MF6_CURVE_UNUSED, /* pads the set to a whole vector */
+    MFMC_MF6_NCURVES
+};
+#define MFMC_MF6_FIRST_COSINE MFMC_MF6_CURVE_GXA
+
+typedef struct mfmc_mf6_curves {
+    double b[MFMC_MF6_NCURVES], c[MFMC_MF6_NCURVES], e[MFMC_MF6_NCURVES];
+    double x[MFMC_MF6_NCURVES]; /* the curve's input (slip plus shift) */
+    double y[MFMC_MF6_NCURVES]; /* its value, set by mfmc_mf6_curves_run */
+} mfmc_mf6_curves;
+
 /* Pure-slip aligning-moment coefficients (§3.3) */
 typedef struct mfmc_mf6_mz0_out {
     double dt, bt, ct, et, dr, br, at, ar, kyap;
@@ -226,7 +251,37 @@ MFMC_MF6_FN double mfmc_mf6_kxk(const mfmc_params *p, const mfmc_mf6_point *pt);
 MFMC_MF6_FN double mfmc_mf6_kya(const mfmc_mf6_const *c, const mfmc_params *p,
                                 const mfmc_mf6_point *pt, double gs);
 
-/* §3.1 Fx0 (FX0-1 ... FX0-12). */
+/* Evaluate every curve of k (y from b, c, e, x). */
+MFMC_MF6_FN void mfmc_mf6_curves_run(mfmc_mf6_curves *k);
+
+/* §3.1 Fx0 in two parts around its curve: FX0-1 ... FX0-10 and the curve's coefficients
+ * (slot FX0); FX0-11, FX0-12 from its value. */
+MFMC_MF6_FN void mfmc_mf6_fx0_setup(const mfmc_mf6_const *c, const mfmc_params *p,
+                                    const mfmc_mf6_point *pt, mfmc_mf6_fx0_out *o,
+                                    mfmc_mf6_curves *k);
+MFMC_MF6_FN void mfmc_mf6_fx0_finish(const mfmc_mf6_point *pt, const mfmc_mf6_curves *k,
+                                     mfmc_mf6_fx0_out *o);
+
+/* §3.2 Fy0 in two parts: FY0-1 ... FY0-12 and FY0-15 with the curve in the given slot;
+ * FY0-13, FY0-14 from its value. */
+MFMC_MF6_FN void mfmc_mf6_fy0_setup(const mfmc_mf6_const *c, const mfmc_params *p,
+                                    const mfmc_mf6_point *pt, double gs, mfmc_mf6_fy0_out *o,
+                                    mfmc_mf6_curves *k, int slot);
+MFMC_MF6_FN void mfmc_mf6_fy0_finish(const mfmc_mf6_point *pt, const mfmc_mf6_curves *k,
+                                     int slot, mfmc_mf6_fy0_out *o);
+
+/* §4.1, §4.2 in two parts: the curves of Gxa (FXC-1 ... FXC-5) and of Gyk with SVyk
+ * (FYC-1 ... FYC-7, FYC-10); then Gxa (FXC-6, FXC-7) and Gyk (FYC-8, FYC-9). */
+MFMC_MF6_FN void mfmc_mf6_gxa_setup(const mfmc_params *p, const mfmc_mf6_point *pt,
+                                    mfmc_mf6_curves *k);
+MFMC_MF6_FN double mfmc_mf6_gxa_finish(const mfmc_params *p, const mfmc_mf6_curves *k);
+MFMC_MF6_FN void mfmc_mf6_gyk_setup(const mfmc_params *p, const mfmc_mf6_point *pt,
+                                    double muy, double *svyk, mfmc_mf6_curves *k);
+MFMC_MF6_FN double mfmc_mf6_gyk_finish(const mfmc_params *p, const mfmc_mf6_point *pt,
+                                       const mfmc_mf6_curves *k);
+
+/* The single stages, each with its own curves (the white-box tests' entries):
+ * §3.1 Fx0 (FX0-1 ... FX0-12). */
 MFMC_MF6_FN void mfmc_mf6_fx0(const mfmc_mf6_const *c, const mfmc_params *p,
                               const mfmc_mf6_point *pt,
                   mfmc_mf6_fx0_out *o);
@@ -242,11 +297,12 @@ MFMC_MF6_FN void mfmc_mf6_mz0(const mfmc_mf6_const *c, const mfmc_params *p,
                   const mfmc_mf6_fy0_out *fy0, mfmc_mf6_mz0_out *o);
 
 /* §3.1, §3.2 (Fy0 at pt->gs) and §4.1, §4.2: the combined forces Fx = Gxa Fx0 (FXC-8)
- * and Fy = Gyk Fy0 + SVyk (FYC-11), with the stage outputs they come from. */
+ * and Fy = Gyk Fy0 + SVyk (FYC-11), with the stage outputs they come from; with fy0g0 not
+ * NULL also Fy0 at gamma* = 0 for MZC-5 (its curve in the same set). */
 MFMC_MF6_FN void mfmc_mf6_forces(const mfmc_mf6_const *c, const mfmc_params *p,
                                  const mfmc_mf6_point *pt, mfmc_mf6_fx0_out *fx0,
-                                 mfmc_mf6_fy0_out *fy0, double *gxa, double *gyk,
-                                 double *svyk, double *fx, double *fy);
+                                 mfmc_mf6_fy0_out *fy0, mfmc_mf6_fy0_out *fy0g0, double *gxa,
+                                 double *gyk, double *svyk, double *fx, double *fy);
 
 /* FXC-1 ... FXC-7: Gxa;  FYC-1 ... FYC-9: Gyk and SVyk (after FYC-10). */
 MFMC_MF6_FN double mfmc_mf6_gxa(const mfmc_params *p, const mfmc_mf6_point *pt);

@@ -15,22 +15,54 @@
 #define MF6_2_PI (2.0 / MFMC_PI)
 
 
-/* MFsin and MFcos of §0.  With E = 0 the curvature term E (Bx - atan(Bx)) is exactly 0
- * for finite Bx, so its atan is skipped. */
+/* MFsin and MFcos of §0 without the peak factor D: sin or cos of C atan(Bx - E (Bx -
+ * atan(Bx))).  With E = 0 the curvature term E (Bx - atan(Bx)) is exactly 0 for finite Bx,
+ * so its atan is skipped. */
 MFMC_MF6_LOCAL double mf_arg(double b, double c, double e, double x)
 {
     double bx = b * x;
     return c * vm_atan(e != 0.0 ? bx - e * (bx - vm_atan(bx)) : bx);
 }
 
-MFMC_MF6_LOCAL double mf_sin(double b, double c, double d, double e, double x)
+MFMC_MF6_LOCAL double mf_curve(double b, double c, double e, double x, int cosine)
 {
-    return d * vm_sin(mf_arg(b, c, e, x));
+    return vm_sin_or_cos(mf_arg(b, c, e, x), cosine);
 }
 
-MFMC_MF6_LOCAL double mf_cos(double b, double c, double e, double x)
+/*
+ * The curves of the forces (mf6.h, mfmc_mf6_curves).  Each stage's setup writes the
+ * coefficients of its curves, mfmc_mf6_curves_run evaluates them all, and the stage's
+ * finish combines the values.  The curves do not depend on one another, so the scalar
+ * call runs them as one short vector loop (lanes of the same kernel side by side instead
+ * of seven dependent chains one after another); a lane performs the operations of
+ * mf_curve, so the values are the same as one at a time.  The vectorised batch, whose
+ * lanes are points, unrolls the loop instead.
+ */
+MFMC_MF6_LOCAL void curve_set(mfmc_mf6_curves *k, int slot, double b, double c, double e,
+                              double x)
 {
-    return vm_cos(mf_arg(b, c, e, x));
+    k->b[slot] = b;
+    k->c[slot] = c;
+    k->e[slot] = e;
+    k->x[slot] = x;
+}
+
+MFMC_MF6_FN void mfmc_mf6_curves_run(mfmc_mf6_curves *k)
+{
+#if MFMC_MF6_VECTOR && defined(__GNUC__)
+#pragma GCC unroll 8
+#else
+#pragma omp simd
+#endif
+    for (int i = 0; i < MFMC_MF6_NCURVES; i++)
+        k->y[i] = mf_curve(k->b[i], k->c[i], k->e[i], k->x[i], i >= MFMC_MF6_FIRST_COSINE);
+}
+
+/* One curve alone (the single-stage entries below). */
+MFMC_MF6_LOCAL double curve_one(const mfmc_mf6_curves *k, int slot)
+{
+    return mf_curve(k->b[slot], k->c[slot], k->e[slot], k->x[slot],
+                    slot >= MFMC_MF6_FIRST_COSINE);
 }
 
 /* FY0-3: Kyg0, the camber stiffness (gamma independent). */
@@ -110,9 +142,9 @@ MFMC_MF6_FN double mfmc_mf6_kya(const mfmc_mf6_const *c, const mfmc_params *p,
            pt->zeta3 * p->LKY;
 }
 
-MFMC_MF6_FN void mfmc_mf6_fx0(const mfmc_mf6_const *c, const mfmc_params *p,
-                              const mfmc_mf6_point *pt,
-                  mfmc_mf6_fx0_out *o)
+MFMC_MF6_FN void mfmc_mf6_fx0_setup(const mfmc_mf6_const *c, const mfmc_params *p,
+                                    const mfmc_mf6_point *pt, mfmc_mf6_fx0_out *o,
+                                    mfmc_mf6_curves *k)
 {
     const double fz = pt->fz, dfz = pt->dfz, dpi = pt->dpi, g = pt->gamma;
     double kx;
@@ -137,14 +169,29 @@ MFMC_MF6_FN void mfmc_mf6_fx0(const mfmc_mf6_const *c, const mfmc_params *p,
             p->LEX;                                                          /* FX0-10 */
     if (pt->limits && o->ex > 1.0)
         o->ex = 1.0;
-    o->fx0 = mf_sin(o->bx, o->cx, o->dx, o->ex, kx) + o->svx;                /* FX0-11 */
+    curve_set(k, MFMC_MF6_CURVE_FX0, o->bx, o->cx, o->ex, kx);
+}
+
+MFMC_MF6_FN void mfmc_mf6_fx0_finish(const mfmc_mf6_point *pt, const mfmc_mf6_curves *k,
+                                     mfmc_mf6_fx0_out *o)
+{
+    o->fx0 = o->dx * k->y[MFMC_MF6_CURVE_FX0] + o->svx;                    /* FX0-11 */
     if (pt->vx < 0.0)                                                        /* FX0-12 */
         o->fx0 = -o->fx0;
 }
 
-MFMC_MF6_FN void mfmc_mf6_fy0(const mfmc_mf6_const *c, const mfmc_params *p,
-                              const mfmc_mf6_point *pt,
-                  double gs, mfmc_mf6_fy0_out *o)
+MFMC_MF6_FN void mfmc_mf6_fx0(const mfmc_mf6_const *c, const mfmc_params *p,
+                              const mfmc_mf6_point *pt, mfmc_mf6_fx0_out *o)
+{
+    mfmc_mf6_curves k;
+    mfmc_mf6_fx0_setup(c, p, pt, o, &k);
+    k.y[MFMC_MF6_CURVE_FX0] = curve_one(&k, MFMC_MF6_CURVE_FX0);
+    mfmc_mf6_fx0_finish(pt, &k, o);
+}
+
+MFMC_MF6_FN void mfmc_mf6_fy0_setup(const mfmc_mf6_const *c, const mfmc_params *p,
+                                    const mfmc_mf6_point *pt, double gs, mfmc_mf6_fy0_out *o,
+                                    mfmc_mf6_curves *k, int slot)
 {
     const double fz = pt->fz, dfz = pt->dfz, dpi = pt->dpi;
     const double gs2 = gs * gs;
@@ -182,11 +229,26 @@ MFMC_MF6_FN void mfmc_mf6_fy0(const mfmc_mf6_const *c, const mfmc_params *p,
     if (pt->limits && o->ey > 1.0)
         o->ey = 1.0;
     o->by = o->kya / (o->cy * o->dy + MF6_EPS * mfmc_mf6_sgnp(o->dy));                /* FY0-12 */
-    o->fy0 = mf_sin(o->by, o->cy, o->dy, o->ey, ay) + o->svy;                /* FY0-13 */
-    if (pt->star && pt->vx < 0.0)                                            /* FY0-14 */
-        o->fy0 = -o->fy0;
+    curve_set(k, slot, o->by, o->cy, o->ey, ay);
     if (fz == 0.0)                                                           /* FY0-15 */
         o->muy = 0.0;
+}
+
+MFMC_MF6_FN void mfmc_mf6_fy0_finish(const mfmc_mf6_point *pt, const mfmc_mf6_curves *k,
+                                     int slot, mfmc_mf6_fy0_out *o)
+{
+    o->fy0 = o->dy * k->y[slot] + o->svy;                                    /* FY0-13 */
+    if (pt->star && pt->vx < 0.0)                                            /* FY0-14 */
+        o->fy0 = -o->fy0;
+}
+
+MFMC_MF6_FN void mfmc_mf6_fy0(const mfmc_mf6_const *c, const mfmc_params *p,
+                              const mfmc_mf6_point *pt, double gs, mfmc_mf6_fy0_out *o)
+{
+    mfmc_mf6_curves k;
+    mfmc_mf6_fy0_setup(c, p, pt, gs, o, &k, MFMC_MF6_CURVE_FY0);
+    k.y[MFMC_MF6_CURVE_FY0] = curve_one(&k, MFMC_MF6_CURVE_FY0);
+    mfmc_mf6_fy0_finish(pt, &k, MFMC_MF6_CURVE_FY0, o);
 }
 
 MFMC_MF6_FN void mfmc_mf6_mz0(const mfmc_mf6_const *c, const mfmc_params *p,
@@ -247,7 +309,8 @@ MFMC_MF6_FN void mfmc_mf6_mz0(const mfmc_mf6_const *c, const mfmc_params *p,
     o->br = (p->QBZ9 * p->LKY / p->LMUY + p->QBZ10 * fy0->by * fy0->cy) * pt->zeta6;
 }
 
-MFMC_MF6_FN double mfmc_mf6_gxa(const mfmc_params *p, const mfmc_mf6_point *pt)
+MFMC_MF6_FN void mfmc_mf6_gxa_setup(const mfmc_params *p, const mfmc_mf6_point *pt,
+                                    mfmc_mf6_curves *k)
 {
     double cxa = p->RCX1;                                                    /* FXC-1 */
     double exa = p->REX1 + p->REX2 * pt->dfz;                                /* FXC-2 */
@@ -257,15 +320,30 @@ MFMC_MF6_FN double mfmc_mf6_gxa(const mfmc_params *p, const mfmc_mf6_point *pt)
     double as = pt->as + shxa;                                               /* FXC-5 */
     if (pt->limits && exa > 1.0)
         exa = 1.0;
+    curve_set(k, MFMC_MF6_CURVE_GXA, bxa, cxa, exa, as);                    /* FXC-6 */
+    curve_set(k, MFMC_MF6_CURVE_GXA0, bxa, cxa, exa, shxa);                 /* FXC-7 */
+}
+
+MFMC_MF6_FN double mfmc_mf6_gxa_finish(const mfmc_params *p, const mfmc_mf6_curves *k)
+{
     /* FXC-6, FXC-7 (Gxa0 = cos(0) = 1 exactly when SHxa = 0) */
     /* (the vectorised batch always divides: mf_cos(., 0) is exactly 1, and a select on a
      * coefficient would not vectorise) */
-    return mf_cos(bxa, cxa, exa, as) /
-           ((MFMC_MF6_VECTOR || shxa != 0.0) ? mf_cos(bxa, cxa, exa, shxa) : 1.0);
+    return k->y[MFMC_MF6_CURVE_GXA] /
+           ((MFMC_MF6_VECTOR || p->RHX1 != 0.0) ? k->y[MFMC_MF6_CURVE_GXA0] : 1.0);
 }
 
-MFMC_MF6_FN double mfmc_mf6_gyk(const mfmc_params *p, const mfmc_mf6_point *pt, double muy,
-                    double *svyk)
+MFMC_MF6_FN double mfmc_mf6_gxa(const mfmc_params *p, const mfmc_mf6_point *pt)
+{
+    mfmc_mf6_curves k;
+    mfmc_mf6_gxa_setup(p, pt, &k);
+    k.y[MFMC_MF6_CURVE_GXA] = curve_one(&k, MFMC_MF6_CURVE_GXA);
+    k.y[MFMC_MF6_CURVE_GXA0] = curve_one(&k, MFMC_MF6_CURVE_GXA0);
+    return mfmc_mf6_gxa_finish(p, &k);
+}
+
+MFMC_MF6_FN void mfmc_mf6_gyk_setup(const mfmc_params *p, const mfmc_mf6_point *pt,
+                                    double muy, double *svyk, mfmc_mf6_curves *k)
 {
     const double dfz = pt->dfz, gs = pt->gs;
     double dvyk, shyk, eyk, cyk, byk, ks;
@@ -284,8 +362,26 @@ MFMC_MF6_FN double mfmc_mf6_gyk(const mfmc_params *p, const mfmc_mf6_point *pt, 
     ks = pt->kappa + shyk;                                                   /* FYC-7 */
     if (pt->low)                                                             /* FYC-10 */
         *svyk *= pt->ws;
-    /* FYC-8, FYC-9 (Gyk0 = 1 exactly when SHyk = 0) */
-    return mf_cos(byk, cyk, eyk, ks) / (shyk != 0.0 ? mf_cos(byk, cyk, eyk, shyk) : 1.0);
+    curve_set(k, MFMC_MF6_CURVE_GYK, byk, cyk, eyk, ks);                    /* FYC-8 */
+    curve_set(k, MFMC_MF6_CURVE_GYK0, byk, cyk, eyk, shyk);                 /* FYC-9 */
+}
+
+MFMC_MF6_FN double mfmc_mf6_gyk_finish(const mfmc_params *p, const mfmc_mf6_point *pt,
+                                       const mfmc_mf6_curves *k)
+{
+    /* FYC-8, FYC-9 (Gyk0 = 1 exactly when SHyk = 0; SHyk as FYC-3 forms it) */
+    const double shyk = p->RHY1 + p->RHY2 * pt->dfz;
+    return k->y[MFMC_MF6_CURVE_GYK] / (shyk != 0.0 ? k->y[MFMC_MF6_CURVE_GYK0] : 1.0);
+}
+
+MFMC_MF6_FN double mfmc_mf6_gyk(const mfmc_params *p, const mfmc_mf6_point *pt, double muy,
+                                double *svyk)
+{
+    mfmc_mf6_curves k;
+    mfmc_mf6_gyk_setup(p, pt, muy, svyk, &k);
+    k.y[MFMC_MF6_CURVE_GYK] = curve_one(&k, MFMC_MF6_CURVE_GYK);
+    k.y[MFMC_MF6_CURVE_GYK0] = curve_one(&k, MFMC_MF6_CURVE_GYK0);
+    return mfmc_mf6_gyk_finish(p, pt, &k);
 }
 
 MFMC_MF6_FN double mfmc_mf6_cr_arg(const mfmc_params *p, const mfmc_mf6_point *pt,

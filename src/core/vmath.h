@@ -301,44 +301,37 @@ static inline double vm_cos_k_(double t, double lo)
  * sin x = sign(x) (-1)^k sin r, |x| = k pi + r, |r| <= pi/2: one reduction and one
  * polynomial (no quadrant blend of two kernels).  Computed on |x| with the sign put back
  * last, so sin(-x) = -sin(x) exactly and sin(-0) = -0; for |x| < 2^-26 the result is x.
+ * cos x = (-1)^(j+1) sin r, |x| = (2j + 1) pi/2 + r, |r| <= pi/2: the same kernel, on
+ * |x|, so cos(-x) = cos(x) exactly.
+ * One body for both, chosen per call (cosine = 0: sin, 1: cos) by selects that are exact
+ * (a/pi - 0 and j (2 C) + 0 are a/pi and j (2 C)): vm_sin and vm_cos are this function
+ * with a constant, and a vector loop may mix sines and cosines in its lanes with the same
+ * bits in each (the Magic Formula curves of mf6_slip.c do).
  * Accuracy: see the top of the file; beyond |x| ~ 2^21 the reduction degrades, and where
  * it has failed (|r| > pi/2, |x| >~ 2^51) r = 0 is used: finite, |.| <= 1, meaningless.
  * NaN and +-Inf give NaN.
  */
-static inline double vm_sin(double x)
+static inline double vm_sin_or_cos(double x, int cosine)
 {
     double a = vm_fabs_(x);
-    double kb = a*VM_1OPI + VM_ROUND_;
+    double kb = (a*VM_1OPI - (cosine ? 0.5 : 0.0)) + VM_ROUND_;
     double k = kb - VM_ROUND_;
     double lo;
-    double r = vm_sub_pio2_(a, k, 1, &lo);
+    double r = vm_sub_pio2_(a, k, cosine ? 2 : 1, &lo);
     int ok = vm_fabs_(r) <= 1.5709;
     double y = vm_sinw_k_(ok ? r : 0.0, ok ? lo : 0.0);
-    uint64_t flip = ok ? (vm_bits_(kb) & 1u) << 63 : 0u;
+    uint64_t odd = (vm_bits_(kb) ^ (cosine ? 1u : 0u)) & 1u;
+    uint64_t flip = ok ? odd << 63 : 0u;
     /* the sign as a factor +-1, ready long before y: the exact product replaces bit
      * operations on y that would cross register files at the end of the chain */
-    double sg = vm_double_(vm_bits_(1.0) ^ flip ^ (vm_bits_(x) & VM_SIGN_));
+    uint64_t xs = cosine ? 0u : vm_bits_(x) & VM_SIGN_;
+    double sg = vm_double_(vm_bits_(1.0) ^ flip ^ xs);
     double res = y*sg;
     return vm_finite_(x) ? res : x - x;
 }
 
-/*
- * cos x = (-1)^(j+1) sin r, |x| = (2j + 1) pi/2 + r, |r| <= pi/2: the same kernel as sin,
- * on |x|, so cos(-x) = cos(x) exactly.  Failed reduction (|x| >~ 2^51): r = 0, result 0.
- */
-static inline double vm_cos(double x)
-{
-    double a = vm_fabs_(x);
-    double kb = (a*VM_1OPI - 0.5) + VM_ROUND_;
-    double j = kb - VM_ROUND_;
-    double lo;
-    double r = vm_sub_pio2_(a, j, 2, &lo);
-    int ok = vm_fabs_(r) <= 1.5709;
-    double y = vm_sinw_k_(ok ? r : 0.0, ok ? lo : 0.0);
-    uint64_t flip = ok ? (~vm_bits_(kb) & 1u) << 63 : 0u;
-    double res = y*vm_double_(vm_bits_(1.0) ^ flip); /* exact, see vm_sin */
-    return vm_finite_(x) ? res : x - x;
-}
+static inline double vm_sin(double x) { return vm_sin_or_cos(x, 0); }
+static inline double vm_cos(double x) { return vm_sin_or_cos(x, 1); }
 
 /* |x| = k pi/2 + r, |r| <= pi/4 (+ a hair), q = k mod 4; r = 0, q = 0 where the
  * reduction has failed (|x| >~ 2^51) */
