@@ -14,6 +14,11 @@
  * spin conventions and the edge cases (no load, clipped load / camber / pressure, Vx = 0,
  * the low-speed band, turn slip with a zero spin).  A stage that gains a dependence the
  * cheap entry does not run (e.g. Kya on the slips) fails here.
+ *
+ * The same points check the x86-64-v3 build of the MF 5.2/6.x entries (mf6_scalar_v3.c,
+ * what a tyre uses on a processor that has it) against the baseline build: every double of
+ * mfmc_mf6_eval, mfmc_standard_steady, mfmc_mf6_relaxation and mfmc_mf6_eval_forces, bit
+ * for bit (skipped, and said so, where the processor or compiler has no such build).
  */
 #include <math.h>
 #include <stdint.h>
@@ -49,6 +54,33 @@ static void expect_same(const char *tyre, int um, const char *what, double cheap
     if (mismatches++ < 20)
         print_message("%s use mode %d, %s: %s %.17g, full pass %.17g\n", tyre, um, point,
                       what, cheap, full);
+}
+
+/* The v3 entries against the baseline ones at one point. */
+static void check_v3(const mfmc_tyre *t, const char *path, const mfmc_mf_input *in,
+                     const mfmc_result *full, double sx, double sy, double fx, double fy,
+                     const char *point)
+{
+    mfmc_result v3, st, st3;
+    double sx3, sy3, fx3, fy3;
+    memset(&v3, 0, sizeof v3);
+    assert_int_equal(mfmc_mf6_eval_v3(&t->mf6, &t->p, t->family, in, &v3),
+                     mfmc_mf6_eval(&t->mf6, &t->p, t->family, in, &st));
+#define MFMC_EXPECT_V3(f) expect_same(path, in->use_mode, "v3 eval " #f, v3.f, full->f, point);
+    MFMC_RESULT_DOUBLES(MFMC_EXPECT_V3)
+#undef MFMC_EXPECT_V3
+    assert_int_equal(v3.flags, full->flags);
+    assert_int_equal(mfmc_standard_steady_v3(&t->mf6, &t->p, t->family, in, &st3),
+                     mfmc_standard_steady(&t->mf6, &t->p, t->family, in, &st));
+#define MFMC_EXPECT_V3(f) expect_same(path, in->use_mode, "v3 standard " #f, st3.f, st.f, point);
+    MFMC_RESULT_DOUBLES(MFMC_EXPECT_V3)
+#undef MFMC_EXPECT_V3
+    (void)mfmc_mf6_relaxation_v3(&t->mf6, &t->p, t->family, in, &sx3, &sy3);
+    (void)mfmc_mf6_eval_forces_v3(&t->mf6, &t->p, t->family, in, &fx3, &fy3);
+    expect_same(path, in->use_mode, "v3 sigmax", sx3, sx, point);
+    expect_same(path, in->use_mode, "v3 sigmay", sy3, sy, point);
+    expect_same(path, in->use_mode, "v3 Fx", fx3, fx, point);
+    expect_same(path, in->use_mode, "v3 Fy", fy3, fy, point);
 }
 
 static mfmc_tyre *load(const char *path, int contour)
@@ -125,6 +157,8 @@ static void check_mf6(const char *path, int contour)
             expect_same(path, modes[m], "sigmay (RX-3/RX-4)", sy, full.sigmay, point);
             expect_same(path, modes[m], "Fx (FXC-8)", fx, full.fx, point);
             expect_same(path, modes[m], "Fy (FYC-11)", fy, full.fy, point);
+            if (mfmc_mf6_v3_available())
+                check_v3(t, path, &in, &full, sx, sy, fx, fy, point);
         }
     mfmc_tyre_free(&t);
 }
@@ -175,6 +209,8 @@ static void test_mf6_entries(void **state)
     char path[1024];
     (void)state;
     mismatches = 0;
+    if (!mfmc_mf6_v3_available())
+        print_message("no x86-64-v3 build of the MF 6 entries here: only the baseline checked\n");
     for (size_t i = 0; i < sizeof files / sizeof files[0]; i++) {
         check_mf6(mfmc_test_data_path(path, sizeof path, files[i]), 0);
         check_mf6(mfmc_test_data_path(path, sizeof path, files[i]), 1);

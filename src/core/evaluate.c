@@ -122,7 +122,7 @@ static int magic_formula(mfmc_tyre *t, const mfmc_setup *s, double fz, double ka
         int st;
         mf6_input(s, fz, kappa, alpha, gamma, vx, phit, pressure, omega, has_omega, &in);
         memset(&m, 0, sizeof m);
-        st = mfmc_mf6_eval(&t->mf6, &t->p, t->family, &in, &m);
+        st = (t->mf6_v3 ? mfmc_mf6_eval_v3 : mfmc_mf6_eval)(&t->mf6, &t->p, t->family, &in, &m);
         if (st != MFMC_OK && st != MFMC_WARNING)
             return mfmc_fail(t, st, "MF %d evaluation failed", t->family);
         r->fx = m.fx;
@@ -291,7 +291,8 @@ int mfmc_eval_steady(mfmc_tyre *t, const mfmc_options *opt, const mfmc_steady_in
                   in->omega, in->has_omega, &mi);
         st = mfmc_mf6_check(t->family, &mi);
         if (st == MFMC_OK)
-            st = mfmc_standard_steady(&t->mf6, &t->p, t->family, &mi, &r);
+            st = (t->mf6_v3 ? mfmc_standard_steady_v3 : mfmc_standard_steady)(&t->mf6, &t->p,
+                                                                       t->family, &mi, &r);
         if (st != MFMC_OK && st != MFMC_WARNING)
             return mfmc_fail(t, st, "MF %d evaluation failed", t->family);
     } else {
@@ -335,7 +336,8 @@ static void relaxation_lengths(mfmc_tyre *t, const mfmc_setup *s, double fz, dou
             mf6_input(s, fz, 0.0, 0.0, gamma, vx, 0.0, pressure, 0.0, 0, &in);
             cst = mfmc_mf6_check(t->family, &in);
             if (cst == MFMC_OK)
-                (void)mfmc_mf6_relaxation(&t->mf6, &t->p, t->family, &in, &sx, &sy);
+                (void)(t->mf6_v3 ? mfmc_mf6_relaxation_v3 : mfmc_mf6_relaxation)(
+                    &t->mf6, &t->p, t->family, &in, &sx, &sy);
             else
                 (void)mfmc_fail(t, cst, "MF %d evaluation failed", t->family);
         }
@@ -395,7 +397,8 @@ int mfmc_eval_wheel(mfmc_tyre *t, const mfmc_options *opt, const mfmc_wheel_inpu
                           in->omega, 2, &mi);
                 cst = mfmc_mf6_check(t->family, &mi);
                 if (cst == MFMC_OK)
-                    (void)mfmc_mf6_eval_forces(&t->mf6, &t->p, t->family, &mi, &fx, &fyv);
+                    (void)(t->mf6_v3 ? mfmc_mf6_eval_forces_v3 : mfmc_mf6_eval_forces)(
+                        &t->mf6, &t->p, t->family, &mi, &fx, &fyv);
                 else
                     (void)mfmc_fail(t, cst, "MF %d evaluation failed", t->family);
             }

@@ -187,6 +187,20 @@ MFMC_MF6_FN int mfmc_mf6_relaxation(const mfmc_mf6_const *c, const mfmc_params *
 MFMC_MF6_FN int mfmc_standard_steady(const mfmc_mf6_const *c, const mfmc_params *p,
                                      int family, const mfmc_mf_input *in, mfmc_result *r);
 
+/* ---- the entries above built for x86-64-v3 (mf6_scalar_v3.c) ---------------------------- */
+
+/* Whether this build and processor have them; they give the same doubles as the entries
+ * above, faster (the curves of mfmc_mf6_curves_run run four lanes at a time). */
+int mfmc_mf6_v3_available(void);
+int mfmc_mf6_eval_v3(const mfmc_mf6_const *c, const mfmc_params *p, int family,
+                     const mfmc_mf_input *in, mfmc_result *out);
+int mfmc_standard_steady_v3(const mfmc_mf6_const *c, const mfmc_params *p, int family,
+                            const mfmc_mf_input *in, mfmc_result *r);
+int mfmc_mf6_eval_forces_v3(const mfmc_mf6_const *c, const mfmc_params *p, int family,
+                            const mfmc_mf_input *in, double *fx, double *fy);
+int mfmc_mf6_relaxation_v3(const mfmc_mf6_const *c, const mfmc_params *p, int family,
+                           const mfmc_mf_input *in, double *sigmax, double *sigmay);
+
 /* ---- the vectorised batch kernel (mf6_batch.c) ----------------------------------------- */
 
 /* Points per block of the batch kernel. */

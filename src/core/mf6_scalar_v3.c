@@ -1,0 +1,74 @@
+/*
+ * mf6_scalar_v3.c -- the scalar MF 5.2 / 6.x entries built once more for x86-64-v3 (AVX2),
+ * used by a tyre whose processor has it (mfmc_tyre_create sets mf6_v3; evaluate.c
+ * dispatches).
+ *
+ * Why: one point's seven Magic Formula curves run as one short vector loop
+ * (mfmc_mf6_curves_run).  Baseline x86-64 (SSE2) has no 64-bit integer compares, so
+ * the kernels of vmath.h do not vectorise there, and the loop runs lane by lane; with
+ * AVX2 it runs four lanes at a time, which takes about a third off the scalar call.
+ *
+ * This translation unit compiles the source of the scalar path again -- mf6.c, mf6_slip.c,
+ * mf6_vertical.c and standard.c, included below -- as static functions of this file under
+ * the x86-64-v3 target.  Floating-point contraction is off (src/CMakeLists.txt), so FMA is
+ * never formed, and a vector lane performs the scalar operations: the entries give the
+ * baseline build's doubles bit for bit (tests/test_core_mf6_isa.c compares them).
+ */
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <string.h>
+
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+
+#include "mfmc/mfmc.h"
+
+/* (before the target pragma: it must run on any x86-64) */
+static int cpu_has_v3(void) { return __builtin_cpu_supports("x86-64-v3") > 0; }
+
+#pragma GCC target("arch=x86-64-v3")
+
+#define MFMC_MF6_FN static __attribute__((unused))
+#define MFMC_MF6_LOCAL static __attribute__((unused))
+#define MFMC_MF6_VECTOR 0
+
+#include "mf6.c"
+#include "mf6_slip.c"
+#include "mf6_vertical.c"
+#include "standard.c"
+
+int mfmc_mf6_v3_available(void) { return cpu_has_v3(); }
+
+#else /* other compilers and targets: the baseline entries only */
+
+#include "internal.h"
+
+int mfmc_mf6_v3_available(void) { return 0; }
+
+#endif
+
+/* The entries: in the x86-64-v3 build the static functions included above, elsewhere
+ * the baseline ones (never chosen, as mfmc_mf6_v3_available() is 0). */
+int mfmc_mf6_eval_v3(const mfmc_mf6_const *c, const mfmc_params *p, int family,
+                     const mfmc_mf_input *in, mfmc_result *out)
+{
+    return mfmc_mf6_eval(c, p, family, in, out);
+}
+
+int mfmc_standard_steady_v3(const mfmc_mf6_const *c, const mfmc_params *p, int family,
+                            const mfmc_mf_input *in, mfmc_result *r)
+{
+    return mfmc_standard_steady(c, p, family, in, r);
+}
+
+int mfmc_mf6_eval_forces_v3(const mfmc_mf6_const *c, const mfmc_params *p, int family,
+                            const mfmc_mf_input *in, double *fx, double *fy)
+{
+    return mfmc_mf6_eval_forces(c, p, family, in, fx, fy);
+}
+
+int mfmc_mf6_relaxation_v3(const mfmc_mf6_const *c, const mfmc_params *p, int family,
+                           const mfmc_mf_input *in, double *sigmax, double *sigmay)
+{
+    return mfmc_mf6_relaxation(c, p, family, in, sigmax, sigmay);
+}
