@@ -287,22 +287,34 @@ MFMC_MF6_FN void mfmc_mf6_forces(const mfmc_mf6_const *c, const mfmc_params *p,
                                  mfmc_mf6_fy0_out *fy0, mfmc_mf6_fy0_out *fy0g0, double *gxa,
                                  double *gyk, double *svyk, double *fx, double *fy)
 {
-    mfmc_mf6_curves k;
+    mfmc_mf6_curves first, k;
+
+    /* the sines of FY0-1 (Kya at gamma* and, for MZC-5, at 0) and FYC-2 (SVyk) */
+    mfmc_mf6_kya_setup(c, p, pt, pt->gs, &first, MFMC_MF6_FIRST_KYA);
+    if (fy0g0)
+        mfmc_mf6_kya_setup(c, p, pt, 0.0, &first, MFMC_MF6_FIRST_KYA0);
+    else
+        mfmc_mf6_curve_unused(&first, MFMC_MF6_FIRST_KYA0);
+    mfmc_mf6_svyk_setup(p, pt, &first, MFMC_MF6_FIRST_SVYK);
+    mfmc_mf6_curve_unused(&first, MFMC_MF6_FIRST_UNUSED);
+    mfmc_mf6_curves_run(&first, MFMC_MF6_NFIRST, 0);
 
     /* §3 pure slip and §4.1, §4.2 up to their curves */
     mfmc_mf6_fx0_setup(c, p, pt, fx0, &k);
-    mfmc_mf6_fy0_setup(c, p, pt, pt->gs, fy0, &k, MFMC_MF6_CURVE_FY0);
+    mfmc_mf6_fy0_setup(c, p, pt, pt->gs,
+                       mfmc_mf6_kya_finish(c, p, pt, pt->gs, first.y[MFMC_MF6_FIRST_KYA]), fy0,
+                       &k, MFMC_MF6_CURVE_FY0);
     if (fy0g0)
-        mfmc_mf6_fy0_setup(c, p, pt, 0.0, fy0g0, &k, MFMC_MF6_CURVE_FY0G0);
+        mfmc_mf6_fy0_setup(c, p, pt, 0.0,
+                           mfmc_mf6_kya_finish(c, p, pt, 0.0, first.y[MFMC_MF6_FIRST_KYA0]),
+                           fy0g0, &k, MFMC_MF6_CURVE_FY0G0);
     else
-        k.b[MFMC_MF6_CURVE_FY0G0] = k.c[MFMC_MF6_CURVE_FY0G0] = k.e[MFMC_MF6_CURVE_FY0G0] =
-            k.x[MFMC_MF6_CURVE_FY0G0] = 0.0;
+        mfmc_mf6_curve_unused(&k, MFMC_MF6_CURVE_FY0G0);
     mfmc_mf6_gxa_setup(p, pt, &k);
-    mfmc_mf6_gyk_setup(p, pt, fy0->muy, svyk, &k);
-    k.b[MFMC_MF6_CURVE_UNUSED] = k.c[MFMC_MF6_CURVE_UNUSED] = k.e[MFMC_MF6_CURVE_UNUSED] =
-        k.x[MFMC_MF6_CURVE_UNUSED] = 0.0;
+    mfmc_mf6_gyk_setup(p, pt, fy0->muy, first.y[MFMC_MF6_FIRST_SVYK], svyk, &k);
+    mfmc_mf6_curve_unused(&k, MFMC_MF6_CURVE_UNUSED);
     /* the seven curves side by side */
-    mfmc_mf6_curves_run(&k);
+    mfmc_mf6_curves_run(&k, MFMC_MF6_NCURVES, 1);
     mfmc_mf6_fx0_finish(pt, &k, fx0);
     mfmc_mf6_fy0_finish(pt, &k, MFMC_MF6_CURVE_FY0, fy0);
     if (fy0g0)

@@ -115,11 +115,22 @@ typedef struct mfmc_mf6_fx0_out {
 } mfmc_mf6_fx0_out;
 
 /*
- * The Magic Formula curves of a point's forces, sin or cos of C atan(Bx - E (Bx - atan Bx))
- * (MFsin, MFcos of §0 without D), by slot: Fx0 (FX0-11), Fy0 (FY0-13), Fy0 at gamma* = 0
- * (MZC-5), Gxa and Gxa0 (FXC-6, FXC-7), Gyk and Gyk0 (FYC-8, FYC-9); the sines first.
- * None depends on another's value, so they are evaluated together (mfmc_mf6_curves_run).
+ * Curves of the form sin or cos of C atan(Bx - E (Bx - atan Bx)) (MFsin, MFcos of §0
+ * without D), evaluated several at a time (mfmc_mf6_curves_run) because none of a set
+ * depends on another's value.  A point has two sets, by slot:
+ *   the first (MFMC_MF6_FIRST_*): the sin(PKY4 atan(.)) of Kya (FY0-1) at gamma* and at
+ *   gamma* = 0 (for MZC-5), and the sin(RVY5 atan(RVY6 kappa)) of SVyk (FYC-2) -- E = 0;
+ *   the force curves (MFMC_MF6_CURVE_*), whose coefficients need the first: Fx0 (FX0-11),
+ *   Fy0 (FY0-13), Fy0 at gamma* = 0 (MZC-5), Gxa and Gxa0 (FXC-6, FXC-7), Gyk and Gyk0
+ *   (FYC-8, FYC-9).
  */
+enum {
+    MFMC_MF6_FIRST_KYA,
+    MFMC_MF6_FIRST_KYA0,
+    MFMC_MF6_FIRST_SVYK,
+    MFMC_MF6_FIRST_UNUSED, /* pads the set to a whole vector */
+    MFMC_MF6_NFIRST
+};
 enum {
     MFMC_MF6_CURVE_FX0,
     MFMC_MF6_CURVE_FY0,
@@ -131,13 +142,29 @@ enum {
     MFMC_MF6_CURVE_UNUSED, /* pads the set to a whole vector */
     MFMC_MF6_NCURVES
 };
-#define MFMC_MF6_FIRST_COSINE MFMC_MF6_CURVE_GXA
 
 typedef struct mfmc_mf6_curves {
     double b[MFMC_MF6_NCURVES], c[MFMC_MF6_NCURVES], e[MFMC_MF6_NCURVES];
     double x[MFMC_MF6_NCURVES]; /* the curve's input (slip plus shift) */
+    int cosine[MFMC_MF6_NCURVES]; /* 1: MFcos, 0: MFsin */
     double y[MFMC_MF6_NCURVES]; /* its value, set by mfmc_mf6_curves_run */
 } mfmc_mf6_curves;
+
+static inline void mfmc_mf6_curve_set(mfmc_mf6_curves *k, int slot, double b, double c,
+                                      double e, double x, int cosine)
+{
+    k->b[slot] = b;
+    k->c[slot] = c;
+    k->e[slot] = e;
+    k->x[slot] = x;
+    k->cosine[slot] = cosine;
+}
+
+/* A slot not used by this point: finite values, its y ignored. */
+static inline void mfmc_mf6_curve_unused(mfmc_mf6_curves *k, int slot)
+{
+    mfmc_mf6_curve_set(k, slot, 0.0, 0.0, 0.0, 0.0, 0);
+}
 
 /* Pure-slip aligning-moment coefficients (§3.3) */
 typedef struct mfmc_mf6_mz0_out {
@@ -265,8 +292,19 @@ MFMC_MF6_FN double mfmc_mf6_kxk(const mfmc_params *p, const mfmc_mf6_point *pt);
 MFMC_MF6_FN double mfmc_mf6_kya(const mfmc_mf6_const *c, const mfmc_params *p,
                                 const mfmc_mf6_point *pt, double gs);
 
-/* Evaluate every curve of k (y from b, c, e, x). */
-MFMC_MF6_FN void mfmc_mf6_curves_run(mfmc_mf6_curves *k);
+/* Evaluate the curves in slots 0 ... n - 1 of k (y from b, c, e, x, cosine); curvature 0
+ * promises that every E is 0 (the first set). */
+MFMC_MF6_FN void mfmc_mf6_curves_run(mfmc_mf6_curves *k, int n, int curvature);
+
+/* FY0-1 in two parts around its sine: the curve in the given slot, then Kya from its
+ * value y; FYC-2's sine in the given slot. */
+MFMC_MF6_FN void mfmc_mf6_kya_setup(const mfmc_mf6_const *c, const mfmc_params *p,
+                                    const mfmc_mf6_point *pt, double gs, mfmc_mf6_curves *k,
+                                    int slot);
+MFMC_MF6_FN double mfmc_mf6_kya_finish(const mfmc_mf6_const *c, const mfmc_params *p,
+                                       const mfmc_mf6_point *pt, double gs, double y);
+MFMC_MF6_FN void mfmc_mf6_svyk_setup(const mfmc_params *p, const mfmc_mf6_point *pt,
+                                     mfmc_mf6_curves *k, int slot);
 
 /* §3.1 Fx0 in two parts around its curve: FX0-1 ... FX0-10 and the curve's coefficients
  * (slot FX0); FX0-11, FX0-12 from its value. */
@@ -276,21 +314,23 @@ MFMC_MF6_FN void mfmc_mf6_fx0_setup(const mfmc_mf6_const *c, const mfmc_params *
 MFMC_MF6_FN void mfmc_mf6_fx0_finish(const mfmc_mf6_point *pt, const mfmc_mf6_curves *k,
                                      mfmc_mf6_fx0_out *o);
 
-/* §3.2 Fy0 in two parts: FY0-1 ... FY0-12 and FY0-15 with the curve in the given slot;
- * FY0-13, FY0-14 from its value. */
+/* §3.2 Fy0 in two parts: FY0-2 ... FY0-12 and FY0-15 from Kya (FY0-1) with the curve in
+ * the given slot; FY0-13, FY0-14 from its value. */
 MFMC_MF6_FN void mfmc_mf6_fy0_setup(const mfmc_mf6_const *c, const mfmc_params *p,
-                                    const mfmc_mf6_point *pt, double gs, mfmc_mf6_fy0_out *o,
-                                    mfmc_mf6_curves *k, int slot);
+                                    const mfmc_mf6_point *pt, double gs, double kya,
+                                    mfmc_mf6_fy0_out *o, mfmc_mf6_curves *k, int slot);
 MFMC_MF6_FN void mfmc_mf6_fy0_finish(const mfmc_mf6_point *pt, const mfmc_mf6_curves *k,
                                      int slot, mfmc_mf6_fy0_out *o);
 
 /* §4.1, §4.2 in two parts: the curves of Gxa (FXC-1 ... FXC-5) and of Gyk with SVyk
- * (FYC-1 ... FYC-7, FYC-10); then Gxa (FXC-6, FXC-7) and Gyk (FYC-8, FYC-9). */
+ * (FYC-1 ... FYC-7, FYC-10; svyk_sine: FYC-2's sine, slot MFMC_MF6_FIRST_SVYK); then Gxa
+ * (FXC-6, FXC-7) and Gyk (FYC-8, FYC-9). */
 MFMC_MF6_FN void mfmc_mf6_gxa_setup(const mfmc_params *p, const mfmc_mf6_point *pt,
                                     mfmc_mf6_curves *k);
 MFMC_MF6_FN double mfmc_mf6_gxa_finish(const mfmc_params *p, const mfmc_mf6_curves *k);
 MFMC_MF6_FN void mfmc_mf6_gyk_setup(const mfmc_params *p, const mfmc_mf6_point *pt,
-                                    double muy, double *svyk, mfmc_mf6_curves *k);
+                                    double muy, double svyk_sine, double *svyk,
+                                    mfmc_mf6_curves *k);
 MFMC_MF6_FN double mfmc_mf6_gyk_finish(const mfmc_params *p, const mfmc_mf6_point *pt,
                                        const mfmc_mf6_curves *k);
 

@@ -38,31 +38,33 @@ MFMC_MF6_LOCAL double mf_curve(double b, double c, double e, double x, int cosin
  * mf_curve, so the values are the same as one at a time.  The vectorised batch, whose
  * lanes are points, unrolls the loop instead.
  */
-MFMC_MF6_LOCAL void curve_set(mfmc_mf6_curves *k, int slot, double b, double c, double e,
-                              double x)
+MFMC_MF6_FN void mfmc_mf6_curves_run(mfmc_mf6_curves *k, int n, int curvature)
 {
-    k->b[slot] = b;
-    k->c[slot] = c;
-    k->e[slot] = e;
-    k->x[slot] = x;
-}
-
-MFMC_MF6_FN void mfmc_mf6_curves_run(mfmc_mf6_curves *k)
-{
+    if (curvature) {
 #if MFMC_MF6_VECTOR && defined(__GNUC__)
 #pragma GCC unroll 8
 #else
 #pragma omp simd
 #endif
-    for (int i = 0; i < MFMC_MF6_NCURVES; i++)
-        k->y[i] = mf_curve(k->b[i], k->c[i], k->e[i], k->x[i], i >= MFMC_MF6_FIRST_COSINE);
+        for (int i = 0; i < n; i++)
+            k->y[i] = mf_curve(k->b[i], k->c[i], k->e[i], k->x[i], k->cosine[i]);
+    } else {
+        /* every E is 0: mf_arg's C atan(Bx) without the curvature term's atan, which a
+         * vector lane would otherwise compute (and wait for) before discarding it */
+#if MFMC_MF6_VECTOR && defined(__GNUC__)
+#pragma GCC unroll 8
+#else
+#pragma omp simd
+#endif
+        for (int i = 0; i < n; i++)
+            k->y[i] = vm_sin_or_cos(k->c[i] * vm_atan(k->b[i] * k->x[i]), k->cosine[i]);
+    }
 }
 
 /* One curve alone (the single-stage entries below). */
 MFMC_MF6_LOCAL double curve_one(const mfmc_mf6_curves *k, int slot)
 {
-    return mf_curve(k->b[slot], k->c[slot], k->e[slot], k->x[slot],
-                    slot >= MFMC_MF6_FIRST_COSINE);
+    return mf_curve(k->b[slot], k->c[slot], k->e[slot], k->x[slot], k->cosine[slot]);
 }
 
 /* FY0-3: Kyg0, the camber stiffness (gamma independent). */
@@ -130,16 +132,32 @@ MFMC_MF6_FN double mfmc_mf6_kxk(const mfmc_params *p, const mfmc_mf6_point *pt)
            (1.0 + p->PPX1 * dpi + p->PPX2 * dpi * dpi) * p->LKX;             /* FX0-4 */
 }
 
-MFMC_MF6_FN double mfmc_mf6_kya(const mfmc_mf6_const *c, const mfmc_params *p,
-                                const mfmc_mf6_point *pt, double gs)
+MFMC_MF6_FN void mfmc_mf6_kya_setup(const mfmc_mf6_const *c, const mfmc_params *p,
+                                    const mfmc_mf6_point *pt, double gs, mfmc_mf6_curves *k,
+                                    int slot)
 {
     const double fz = pt->fz, dpi = pt->dpi;
     const double gs2 = gs * gs;
+    /* FY0-1: sin(PKY4 atan(b)) as the curve of B = b, C = PKY4, E = 0 at x = 1 */
+    mfmc_mf6_curve_set(k, slot,
+                       (fz * c->inv_fz0s) / ((p->PKY2 + p->PKY5 * gs2) * (1.0 + p->PPY2 * dpi)),
+                       p->PKY4, 0.0, 1.0, 0);
+}
+
+MFMC_MF6_FN double mfmc_mf6_kya_finish(const mfmc_mf6_const *c, const mfmc_params *p,
+                                       const mfmc_mf6_point *pt, double gs, double y)
+{
     /* FY0-1 */
-    return p->PKY1 * c->fz0s * (1.0 + p->PPY1 * dpi) * (1.0 - p->PKY3 * fabs(gs)) *
-           vm_sin(p->PKY4 * vm_atan((fz * c->inv_fz0s) /
-                              ((p->PKY2 + p->PKY5 * gs2) * (1.0 + p->PPY2 * dpi)))) *
+    return p->PKY1 * c->fz0s * (1.0 + p->PPY1 * pt->dpi) * (1.0 - p->PKY3 * fabs(gs)) * y *
            pt->zeta3 * p->LKY;
+}
+
+MFMC_MF6_FN double mfmc_mf6_kya(const mfmc_mf6_const *c, const mfmc_params *p,
+                                const mfmc_mf6_point *pt, double gs)
+{
+    mfmc_mf6_curves k;
+    mfmc_mf6_kya_setup(c, p, pt, gs, &k, 0);
+    return mfmc_mf6_kya_finish(c, p, pt, gs, curve_one(&k, 0));
 }
 
 MFMC_MF6_FN void mfmc_mf6_fx0_setup(const mfmc_mf6_const *c, const mfmc_params *p,
@@ -169,7 +187,7 @@ MFMC_MF6_FN void mfmc_mf6_fx0_setup(const mfmc_mf6_const *c, const mfmc_params *
             p->LEX;                                                          /* FX0-10 */
     if (pt->limits && o->ex > 1.0)
         o->ex = 1.0;
-    curve_set(k, MFMC_MF6_CURVE_FX0, o->bx, o->cx, o->ex, kx);
+    mfmc_mf6_curve_set(k, MFMC_MF6_CURVE_FX0, o->bx, o->cx, o->ex, kx, 0);
 }
 
 MFMC_MF6_FN void mfmc_mf6_fx0_finish(const mfmc_mf6_point *pt, const mfmc_mf6_curves *k,
@@ -190,14 +208,14 @@ MFMC_MF6_FN void mfmc_mf6_fx0(const mfmc_mf6_const *c, const mfmc_params *p,
 }
 
 MFMC_MF6_FN void mfmc_mf6_fy0_setup(const mfmc_mf6_const *c, const mfmc_params *p,
-                                    const mfmc_mf6_point *pt, double gs, mfmc_mf6_fy0_out *o,
-                                    mfmc_mf6_curves *k, int slot)
+                                    const mfmc_mf6_point *pt, double gs, double kya,
+                                    mfmc_mf6_fy0_out *o, mfmc_mf6_curves *k, int slot)
 {
     const double fz = pt->fz, dfz = pt->dfz, dpi = pt->dpi;
     const double gs2 = gs * gs;
     double kyap, ay;
 
-    o->kya = mfmc_mf6_kya(c, p, pt, gs);                                     /* FY0-1 */
+    o->kya = kya;                                                            /* FY0-1 */
     kyap = o->kya + MF6_EPS * mfmc_mf6_sgnp(o->kya);
     /* FY0-2 */
     o->svyg = fz * (p->PVY3 + p->PVY4 * dfz) * gs * p->LKYC * p->LMUY * pt->zeta2;
@@ -229,7 +247,7 @@ MFMC_MF6_FN void mfmc_mf6_fy0_setup(const mfmc_mf6_const *c, const mfmc_params *
     if (pt->limits && o->ey > 1.0)
         o->ey = 1.0;
     o->by = o->kya / (o->cy * o->dy + MF6_EPS * mfmc_mf6_sgnp(o->dy));                /* FY0-12 */
-    curve_set(k, slot, o->by, o->cy, o->ey, ay);
+    mfmc_mf6_curve_set(k, slot, o->by, o->cy, o->ey, ay, 0);
     if (fz == 0.0)                                                           /* FY0-15 */
         o->muy = 0.0;
 }
@@ -246,7 +264,7 @@ MFMC_MF6_FN void mfmc_mf6_fy0(const mfmc_mf6_const *c, const mfmc_params *p,
                               const mfmc_mf6_point *pt, double gs, mfmc_mf6_fy0_out *o)
 {
     mfmc_mf6_curves k;
-    mfmc_mf6_fy0_setup(c, p, pt, gs, o, &k, MFMC_MF6_CURVE_FY0);
+    mfmc_mf6_fy0_setup(c, p, pt, gs, mfmc_mf6_kya(c, p, pt, gs), o, &k, MFMC_MF6_CURVE_FY0);
     k.y[MFMC_MF6_CURVE_FY0] = curve_one(&k, MFMC_MF6_CURVE_FY0);
     mfmc_mf6_fy0_finish(pt, &k, MFMC_MF6_CURVE_FY0, o);
 }
@@ -320,8 +338,8 @@ MFMC_MF6_FN void mfmc_mf6_gxa_setup(const mfmc_params *p, const mfmc_mf6_point *
     double as = pt->as + shxa;                                               /* FXC-5 */
     if (pt->limits && exa > 1.0)
         exa = 1.0;
-    curve_set(k, MFMC_MF6_CURVE_GXA, bxa, cxa, exa, as);                    /* FXC-6 */
-    curve_set(k, MFMC_MF6_CURVE_GXA0, bxa, cxa, exa, shxa);                 /* FXC-7 */
+    mfmc_mf6_curve_set(k, MFMC_MF6_CURVE_GXA, bxa, cxa, exa, as, 1);       /* FXC-6 */
+    mfmc_mf6_curve_set(k, MFMC_MF6_CURVE_GXA0, bxa, cxa, exa, shxa, 1);    /* FXC-7 */
 }
 
 MFMC_MF6_FN double mfmc_mf6_gxa_finish(const mfmc_params *p, const mfmc_mf6_curves *k)
@@ -342,8 +360,16 @@ MFMC_MF6_FN double mfmc_mf6_gxa(const mfmc_params *p, const mfmc_mf6_point *pt)
     return mfmc_mf6_gxa_finish(p, &k);
 }
 
+MFMC_MF6_FN void mfmc_mf6_svyk_setup(const mfmc_params *p, const mfmc_mf6_point *pt,
+                                     mfmc_mf6_curves *k, int slot)
+{
+    /* FYC-2: sin(RVY5 atan(RVY6 kappa)) as the curve of B = RVY6, C = RVY5, E = 0 */
+    mfmc_mf6_curve_set(k, slot, p->RVY6, p->RVY5, 0.0, pt->kappa, 0);
+}
+
 MFMC_MF6_FN void mfmc_mf6_gyk_setup(const mfmc_params *p, const mfmc_mf6_point *pt,
-                                    double muy, double *svyk, mfmc_mf6_curves *k)
+                                    double muy, double svyk_sine, double *svyk,
+                                    mfmc_mf6_curves *k)
 {
     const double dfz = pt->dfz, gs = pt->gs;
     double dvyk, shyk, eyk, cyk, byk, ks;
@@ -351,7 +377,7 @@ MFMC_MF6_FN void mfmc_mf6_gyk_setup(const mfmc_params *p, const mfmc_mf6_point *
     /* FYC-1, FYC-2 (muy signed, FY0-15) */
     dvyk = muy * pt->fz * (p->RVY1 + p->RVY2 * dfz + p->RVY3 * gs) *
            mfmc_mf6_cos_atan(p->RVY4 * pt->as) * pt->zeta2;
-    *svyk = dvyk != 0.0 ? dvyk * vm_sin(p->RVY5 * vm_atan(p->RVY6 * pt->kappa)) * p->LVYKA : 0.0;
+    *svyk = dvyk != 0.0 ? dvyk * svyk_sine * p->LVYKA : 0.0;
     shyk = p->RHY1 + p->RHY2 * dfz;                                          /* FYC-3 */
     eyk = p->REY1 + p->REY2 * dfz;                                           /* FYC-4 */
     if (pt->limits && eyk > 1.0)
@@ -362,8 +388,8 @@ MFMC_MF6_FN void mfmc_mf6_gyk_setup(const mfmc_params *p, const mfmc_mf6_point *
     ks = pt->kappa + shyk;                                                   /* FYC-7 */
     if (pt->low)                                                             /* FYC-10 */
         *svyk *= pt->ws;
-    curve_set(k, MFMC_MF6_CURVE_GYK, byk, cyk, eyk, ks);                    /* FYC-8 */
-    curve_set(k, MFMC_MF6_CURVE_GYK0, byk, cyk, eyk, shyk);                 /* FYC-9 */
+    mfmc_mf6_curve_set(k, MFMC_MF6_CURVE_GYK, byk, cyk, eyk, ks, 1);       /* FYC-8 */
+    mfmc_mf6_curve_set(k, MFMC_MF6_CURVE_GYK0, byk, cyk, eyk, shyk, 1);    /* FYC-9 */
 }
 
 MFMC_MF6_FN double mfmc_mf6_gyk_finish(const mfmc_params *p, const mfmc_mf6_point *pt,
@@ -378,7 +404,8 @@ MFMC_MF6_FN double mfmc_mf6_gyk(const mfmc_params *p, const mfmc_mf6_point *pt, 
                                 double *svyk)
 {
     mfmc_mf6_curves k;
-    mfmc_mf6_gyk_setup(p, pt, muy, svyk, &k);
+    mfmc_mf6_svyk_setup(p, pt, &k, MFMC_MF6_CURVE_UNUSED);
+    mfmc_mf6_gyk_setup(p, pt, muy, curve_one(&k, MFMC_MF6_CURVE_UNUSED), svyk, &k);
     k.y[MFMC_MF6_CURVE_GYK] = curve_one(&k, MFMC_MF6_CURVE_GYK);
     k.y[MFMC_MF6_CURVE_GYK0] = curve_one(&k, MFMC_MF6_CURVE_GYK0);
     return mfmc_mf6_gyk_finish(p, pt, &k);
