@@ -122,8 +122,21 @@ MFMC_MF6_LOCAL void block_loop(const mfmc_mf6_const *c, const mfmc_params *p, in
 /* x86-64 with AVX2 or AVX-512 (chosen at run time by a plain branch, not an ifunc, whose
  * resolver would run before a sanitizer's runtime).  Baseline x86-64 (SSE2) lacks the
  * 64-bit integer compares the kernels need, so there, and on other targets, the batch
- * uses the scalar call for every point. */
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+ * uses the scalar call for every point.  A build that itself targets AVX2 or more (e.g.
+ * -march=native) has one set of kernels for its own instruction set: gcc cannot inline
+ * the build's always-inline functions into kernels for a smaller one. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__AVX2__)
+MFMC_MF6_DEFINE_ISA(native, )
+
+int mfmc_mf6_steady_block_available(void) { return 1; }
+
+void mfmc_mf6_steady_block(const mfmc_mf6_const *c, const mfmc_params *p, int family,
+                           int use_mode, double mirror, const mfmc_mf6_block_in *in,
+                           mfmc_mf6_block_out *o)
+{
+    block_native(c, p, family, use_mode, mirror, in, o);
+}
+#elif defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 MFMC_MF6_DEFINE_ISA(avx2, __attribute__((target("arch=x86-64-v3"))))
 MFMC_MF6_DEFINE_ISA(avx512, __attribute__((target("arch=x86-64-v4"))))
 

@@ -19,7 +19,10 @@
 #include <stdio.h>
 #include <string.h>
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+/* (Not when the build itself targets AVX2 or more, e.g. -march=native: the baseline entries
+ * are then already vectorised, and gcc refuses to inline the build's own always-inline
+ * functions, such as _FORTIFY_SOURCE's memcpy, into code for a smaller instruction set.) */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__AVX2__)
 
 #include "mfmc/mfmc.h"
 

@@ -40,10 +40,11 @@ MFMC_MF6_LOCAL double mf_curve(double b, double c, double e, double x, int cosin
  */
 MFMC_MF6_FN void mfmc_mf6_curves_run(mfmc_mf6_curves *k, int n, int curvature)
 {
+    /* (clang: its own vectoriser, which the pragma would only make warn where it cannot) */
     if (curvature) {
 #if MFMC_MF6_VECTOR && defined(__GNUC__)
 #pragma GCC unroll 8
-#else
+#elif defined(__GNUC__) && !defined(__clang__)
 #pragma omp simd
 #endif
         for (int i = 0; i < n; i++)
@@ -53,7 +54,7 @@ MFMC_MF6_FN void mfmc_mf6_curves_run(mfmc_mf6_curves *k, int n, int curvature)
          * vector lane would otherwise compute (and wait for) before discarding it */
 #if MFMC_MF6_VECTOR && defined(__GNUC__)
 #pragma GCC unroll 8
-#else
+#elif defined(__GNUC__) && !defined(__clang__)
 #pragma omp simd
 #endif
         for (int i = 0; i < n; i++)

@@ -4,16 +4,22 @@
 # Formula's B = K/(C D)), so none means the loop was not vectorised.  And it requires that
 # the object calls nothing: a stage or vmath kernel left out of line is called once per
 # lane (it happened once: vm_pow, and the batch fell from 5.4 to 1.1 M points/s while the
-# results stayed right).  -D OBJDUMP, -D OBJS (the core's objects, separated by '|').
+# results stayed right).  Then the x86-64-v3 scalar entries (src/core/mf6_scalar_v3.c),
+# where built: the curves of one point must run as AVX2 vector code (packed divisions on
+# ymm), which is what makes that build faster than the baseline one.
+# -D OBJDUMP, -D OBJS (the core's objects, separated by '|').
 string(REPLACE "|" ";" objs "${OBJS}")
 set(obj "")
+set(obj_v3 "")
 foreach(o ${objs})
   if(o MATCHES "mf6_batch\\.c\\.o(bj)?$")
     set(obj ${o})
+  elseif(o MATCHES "mf6_scalar_v3\\.c\\.o(bj)?$")
+    set(obj_v3 ${o})
   endif()
 endforeach()
-if(NOT obj)
-  message(FATAL_ERROR "the object of mf6_batch.c is not among ${OBJS}")
+if(NOT obj OR NOT obj_v3)
+  message(FATAL_ERROR "the objects of mf6_batch.c and mf6_scalar_v3.c are not among ${OBJS}")
 endif()
 execute_process(COMMAND ${OBJDUMP} -d --no-show-raw-insn ${obj} OUTPUT_VARIABLE asm
                 RESULT_VARIABLE rc)
@@ -25,7 +31,13 @@ string(REGEX MATCHALL "vdivpd[^\n]*%zmm" zmm "${asm}")
 list(LENGTH ymm n_ymm)
 list(LENGTH zmm n_zmm)
 message("mf6_batch.c: ${n_ymm} packed divisions on ymm (AVX2), ${n_zmm} on zmm (AVX-512)")
-if(n_ymm EQUAL 0 OR n_zmm EQUAL 0)
+# kernels per instruction set (<mf61_111_avx2> ...), or one set for a build that itself
+# targets AVX2 or more (<mf61_111_native>)
+if(asm MATCHES "<mf61_111_native>:")
+  if(n_ymm EQUAL 0 AND n_zmm EQUAL 0)
+    message(FATAL_ERROR "the batch kernel is not vectorised")
+  endif()
+elseif(n_ymm EQUAL 0 OR n_zmm EQUAL 0)
   message(FATAL_ERROR "the batch kernel is not vectorised for AVX2 and AVX-512")
 endif()
 string(REGEX MATCHALL "\n[ \t]*[0-9a-f]+:[ \t]+call[^\n]*" calls "${asm}")
@@ -33,4 +45,20 @@ list(LENGTH calls n_calls)
 message("mf6_batch.c: ${n_calls} call instructions")
 if(NOT n_calls EQUAL 0)
   message(FATAL_ERROR "the batch kernel calls out of line (not all inlined):${calls}")
+endif()
+
+execute_process(COMMAND ${OBJDUMP} -d --no-show-raw-insn ${obj_v3} OUTPUT_VARIABLE asm_v3
+                RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${OBJDUMP} failed on ${obj_v3}")
+endif()
+if(asm_v3 MATCHES "<mfmc_mf6_forces>:")
+  string(REGEX MATCHALL "vdivpd[^\n]*%ymm" ymm_v3 "${asm_v3}")
+  list(LENGTH ymm_v3 n_ymm_v3)
+  message("mf6_scalar_v3.c: ${n_ymm_v3} packed divisions on ymm (AVX2)")
+  if(n_ymm_v3 EQUAL 0)
+    message(FATAL_ERROR "the curves of the x86-64-v3 scalar entries are not vectorised")
+  endif()
+else()
+  message("mf6_scalar_v3.c: no x86-64-v3 copy in this build (compiler, target or -march)")
 endif()
