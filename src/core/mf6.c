@@ -282,12 +282,12 @@ MFMC_MF6_LOCAL double finite_or_zero(double x, int *bad)
     return 0.0;
 }
 
-MFMC_MF6_FN void mfmc_mf6_forces(const mfmc_mf6_const *c, const mfmc_params *p,
-                                 const mfmc_mf6_point *pt, mfmc_mf6_fx0_out *fx0,
-                                 mfmc_mf6_fy0_out *fy0, mfmc_mf6_fy0_out *fy0g0, double *gxa,
-                                 double *gyk, double *svyk, double *fx, double *fy)
+MFMC_MF6_FN void mfmc_mf6_forces_setup(const mfmc_mf6_const *c, const mfmc_params *p,
+                                       const mfmc_mf6_point *pt, mfmc_mf6_fx0_out *fx0,
+                                       mfmc_mf6_fy0_out *fy0, mfmc_mf6_fy0_out *fy0g0,
+                                       double *svyk, mfmc_mf6_curves *k)
 {
-    mfmc_mf6_curves first, k;
+    mfmc_mf6_curves first;
 
     /* the sines of FY0-1 (Kya at gamma* and, for MZC-5, at 0) and FYC-2 (SVyk) */
     mfmc_mf6_kya_setup(c, p, pt, pt->gs, &first, MFMC_MF6_FIRST_KYA);
@@ -300,29 +300,46 @@ MFMC_MF6_FN void mfmc_mf6_forces(const mfmc_mf6_const *c, const mfmc_params *p,
     mfmc_mf6_curves_run(&first, MFMC_MF6_NFIRST, 0);
 
     /* §3 pure slip and §4.1, §4.2 up to their curves */
-    mfmc_mf6_fx0_setup(c, p, pt, fx0, &k);
+    mfmc_mf6_fx0_setup(c, p, pt, fx0, k);
     mfmc_mf6_fy0_setup(c, p, pt, pt->gs,
                        mfmc_mf6_kya_finish(c, p, pt, pt->gs, first.y[MFMC_MF6_FIRST_KYA]), fy0,
-                       &k, MFMC_MF6_CURVE_FY0);
+                       k, MFMC_MF6_CURVE_FY0);
     if (fy0g0)
         mfmc_mf6_fy0_setup(c, p, pt, 0.0,
                            mfmc_mf6_kya_finish(c, p, pt, 0.0, first.y[MFMC_MF6_FIRST_KYA0]),
-                           fy0g0, &k, MFMC_MF6_CURVE_FY0G0);
+                           fy0g0, k, MFMC_MF6_CURVE_FY0G0);
     else
-        mfmc_mf6_curve_unused(&k, MFMC_MF6_CURVE_FY0G0);
-    mfmc_mf6_gxa_setup(p, pt, &k);
-    mfmc_mf6_gyk_setup(p, pt, fy0->muy, first.y[MFMC_MF6_FIRST_SVYK], svyk, &k);
-    mfmc_mf6_curve_unused(&k, MFMC_MF6_CURVE_UNUSED);
-    /* the seven curves side by side */
-    mfmc_mf6_curves_run(&k, MFMC_MF6_NCURVES, 1);
-    mfmc_mf6_fx0_finish(pt, &k, fx0);
-    mfmc_mf6_fy0_finish(pt, &k, MFMC_MF6_CURVE_FY0, fy0);
+        mfmc_mf6_curve_unused(k, MFMC_MF6_CURVE_FY0G0);
+    mfmc_mf6_gxa_setup(p, pt, k);
+    mfmc_mf6_gyk_setup(p, pt, fy0->muy, first.y[MFMC_MF6_FIRST_SVYK], svyk, k);
+}
+
+MFMC_MF6_FN void mfmc_mf6_forces_finish(const mfmc_params *p, const mfmc_mf6_point *pt,
+                                        const mfmc_mf6_curves *k, mfmc_mf6_fx0_out *fx0,
+                                        mfmc_mf6_fy0_out *fy0, mfmc_mf6_fy0_out *fy0g0,
+                                        double svyk, double *gxa, double *gyk, double *fx,
+                                        double *fy)
+{
+    mfmc_mf6_fx0_finish(pt, k, fx0);
+    mfmc_mf6_fy0_finish(pt, k, MFMC_MF6_CURVE_FY0, fy0);
     if (fy0g0)
-        mfmc_mf6_fy0_finish(pt, &k, MFMC_MF6_CURVE_FY0G0, fy0g0);
-    *gxa = mfmc_mf6_gxa_finish(p, &k);
+        mfmc_mf6_fy0_finish(pt, k, MFMC_MF6_CURVE_FY0G0, fy0g0);
+    *gxa = mfmc_mf6_gxa_finish(p, k);
     *fx = *gxa * fx0->fx0;                                        /* FXC-8 */
-    *gyk = mfmc_mf6_gyk_finish(p, pt, &k);
-    *fy = *gyk * fy0->fy0 + *svyk;                                /* FYC-11 */
+    *gyk = mfmc_mf6_gyk_finish(p, pt, k);
+    *fy = *gyk * fy0->fy0 + svyk;                                 /* FYC-11 */
+}
+
+MFMC_MF6_FN void mfmc_mf6_forces(const mfmc_mf6_const *c, const mfmc_params *p,
+                                 const mfmc_mf6_point *pt, mfmc_mf6_fx0_out *fx0,
+                                 mfmc_mf6_fy0_out *fy0, mfmc_mf6_fy0_out *fy0g0, double *gxa,
+                                 double *gyk, double *svyk, double *fx, double *fy)
+{
+    mfmc_mf6_curves k;
+    mfmc_mf6_forces_setup(c, p, pt, fx0, fy0, fy0g0, svyk, &k);
+    mfmc_mf6_curve_unused(&k, MFMC_MF6_CURVE_T);
+    mfmc_mf6_curves_run(&k, MFMC_MF6_NCURVES, 1); /* the curves side by side */
+    mfmc_mf6_forces_finish(p, pt, &k, fx0, fy0, fy0g0, *svyk, gxa, gyk, fx, fy);
 }
 
 MFMC_MF6_FN int mfmc_mf6_eval_forces(const mfmc_mf6_const *c, const mfmc_params *p,
@@ -378,30 +395,46 @@ MFMC_MF6_FN int mfmc_mf6_eval_point(const mfmc_mf6_const *c, const mfmc_params *
     mfmc_mf6_fy0_out fy0, fy0g0;
     mfmc_mf6_mz0_out mz0;
     double gxa, gyk, svyk, fx, fy, mx, my, mz, t, mzr, s;
-    double kyap, kk2, tar, tat, areq, ateq, u;
+    double kyap, kk2, areq, ateq, u;
+    mfmc_mf6_curves k;
     double rho, rl, cz, two_a, two_b, cxc, cyc, sigx, sigy;
     int bad = 0, st = MFMC_OK;
 
     mfmc_mf6_point_init(c, p, family, in, &pt);
 
-    /* §3.1, §3.2 pure slip and §4.1, §4.2 combined forces (FXC-8, FYC-11), and the Fy0
+    /* §3.1, §3.2 pure slip and §4.1, §4.2 combined forces up to their curves, with the Fy0
      * at gamma* = 0 of MZC-5 (MF 6.x) */
-    mfmc_mf6_forces(c, p, &pt, &fx0, &fy0, family == MFMC_FAMILY_MF52 ? NULL : &fy0g0, &gxa,
-                    &gyk, &svyk, &fx, &fy);
-    /* §3.3 */
+    mfmc_mf6_forces_setup(c, p, &pt, &fx0, &fy0, family == MFMC_FAMILY_MF52 ? NULL : &fy0g0,
+                          &svyk, &k);
+    /* §3.3: needs the set-up of Fy0 only */
     mfmc_mf6_mz0(c, p, &pt, &fy0, &mz0);
+
+    /* §4.3 combined Mz: the equivalent slip angles (their tan and atan side by side) and the
+     * trail's curve among the force curves */
+    kyap = mz0.kyap;
+    kk2 = (fx0.kxk / kyap) * (fx0.kxk / kyap) * pt.kappa * pt.kappa;
+    {
+        const double a[2] = {mz0.ar, mz0.at};
+        double eq[2];
+        MFMC_MF6_SIDE_BY_SIDE
+        for (int i = 0; i < 2; i++) {
+            const double ta = vm_tan(a[i]);
+            eq[i] = vm_atan(sqrt(ta * ta + kk2));
+        }
+        areq = eq[0] * mfmc_mf6_sgn(mz0.ar);                                  /* MZC-1 */
+        ateq = eq[1] * mfmc_mf6_sgn(mz0.at);                                  /* MZC-2 */
+    }
+    /* MZC-6: t = Dt MFcos(Bt, Ct, Et; alpha_t,eq) cos(alpha') LFZO */
+    mfmc_mf6_curve_set(&k, MFMC_MF6_CURVE_T, mz0.bt, mz0.ct, mz0.et, ateq, 1);
+    mfmc_mf6_curves_run(&k, MFMC_MF6_NCURVES, 1); /* the curves side by side */
+    mfmc_mf6_forces_finish(p, &pt, &k, &fx0, &fy0, family == MFMC_FAMILY_MF52 ? NULL : &fy0g0,
+                           svyk, &gxa, &gyk, &fx, &fy);                      /* FXC-8, FYC-11 */
+    t = mz0.dt * k.y[MFMC_MF6_CURVE_T] * pt.ca * p->LFZO;
 
     /* §6, §7 */
     mx = mfmc_mf6_mx(c, p, &pt, fy);
     my = mfmc_mf6_my(c, p, &pt, fx);
 
-    /* §4.3 combined Mz */
-    kyap = mz0.kyap;
-    kk2 = (fx0.kxk / kyap) * (fx0.kxk / kyap) * pt.kappa * pt.kappa;
-    tar = vm_tan(mz0.ar);
-    tat = vm_tan(mz0.at);
-    areq = vm_atan(sqrt(tar * tar + kk2)) * mfmc_mf6_sgn(mz0.ar);             /* MZC-1 */
-    ateq = vm_atan(sqrt(tat * tat + kk2)) * mfmc_mf6_sgn(mz0.at);             /* MZC-2 */
     s = p->UNLOADED_RADIUS * (p->SSZ1 + p->SSZ2 * (fy * c->inv_fz0) +
                               (p->SSZ3 + p->SSZ4 * pt.dfz) * pt.gamma) * p->LS; /* MZC-3 */
     if (pt.turnslip) {
@@ -413,11 +446,6 @@ MFMC_MF6_FN int mfmc_mf6_eval_point(const mfmc_mf6_const *c, const mfmc_params *
         u = mz0.br * areq;
         mzr = mz0.dr * (1.0 / sqrt(1.0 + u * u));
     }
-    {
-        /* MZC-6: t = Dt MFcos(Bt, Ct, Et; alpha_t,eq) cos(alpha') LFZO */
-        double bx = mz0.bt * ateq;
-        t = mz0.dt * vm_cos(mz0.ct * vm_atan(bx - mz0.et * (bx - vm_atan(bx)))) * pt.ca * p->LFZO;
-    }
     if (pt.low) {                                                 /* MZC-7 */
         t *= pt.ws;
         mzr *= pt.ws;
@@ -425,8 +453,8 @@ MFMC_MF6_FN int mfmc_mf6_eval_point(const mfmc_mf6_const *c, const mfmc_params *
     if (family == MFMC_FAMILY_MF52) {
         mz = -t * (fy - svyk) + mzr + s * fx;                     /* MZC-8, MF52 */
     } else {
-        /* MZC-5: Fy' = Gyk Fy0|gamma*=0 (turn slip kept on, Q-5; Fy0|gamma*=0 from
-         * mfmc_mf6_forces, the main call's own at gamma* = 0) */
+        /* MZC-5: Fy' = Gyk Fy0|gamma*=0 (turn slip kept on, Q-5; Fy0|gamma*=0 among the
+         * force curves above, the main call's own at gamma* = 0) */
         if (pt.gs == 0.0)
             fy0g0 = fy0;
         mz = -t * (gyk * fy0g0.fy0) + mzr + s * fx;               /* MZC-8, MF6x */

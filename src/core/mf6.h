@@ -33,6 +33,17 @@
 #define MFMC_MF6_VECTOR 0
 #endif
 
+/* Before a loop over independent pieces of one point (its curves, the two equivalent slip
+ * angles of MZC-1, MZC-2): a vector loop in the scalar entries (gcc, -fopenmp-simd; see
+ * mf6_scalar_v3.c), fully unrolled in the vectorised batch, whose lanes are points. */
+#if MFMC_MF6_VECTOR && defined(__GNUC__)
+#define MFMC_MF6_SIDE_BY_SIDE _Pragma("GCC unroll 8")
+#elif defined(__GNUC__) && !defined(__clang__)
+#define MFMC_MF6_SIDE_BY_SIDE _Pragma("omp simd")
+#else
+#define MFMC_MF6_SIDE_BY_SIDE /* (clang: its own vectoriser decides) */
+#endif
+
 /* sgn, and sgn+ (sgn+(0) = +1) of mf6-equations.md §0 */
 static inline double mfmc_mf6_sgn(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
 static inline double mfmc_mf6_sgnp(double x) { return x < 0.0 ? -1.0 : 1.0; }
@@ -122,7 +133,8 @@ typedef struct mfmc_mf6_fx0_out {
  *   gamma* = 0 (for MZC-5), and the sin(RVY5 atan(RVY6 kappa)) of SVyk (FYC-2) -- E = 0;
  *   the force curves (MFMC_MF6_CURVE_*), whose coefficients need the first: Fx0 (FX0-11),
  *   Fy0 (FY0-13), Fy0 at gamma* = 0 (MZC-5), Gxa and Gxa0 (FXC-6, FXC-7), Gyk and Gyk0
- *   (FYC-8, FYC-9).
+ *   (FYC-8, FYC-9), and the MFcos of the pneumatic trail t (MZC-6) when the whole point
+ *   is evaluated (its alpha_t,eq needs only the set-up of the others).
  */
 enum {
     MFMC_MF6_FIRST_KYA,
@@ -139,7 +151,7 @@ enum {
     MFMC_MF6_CURVE_GXA0,
     MFMC_MF6_CURVE_GYK,
     MFMC_MF6_CURVE_GYK0,
-    MFMC_MF6_CURVE_UNUSED, /* pads the set to a whole vector */
+    MFMC_MF6_CURVE_T,
     MFMC_MF6_NCURVES
 };
 
@@ -352,7 +364,19 @@ MFMC_MF6_FN void mfmc_mf6_mz0(const mfmc_mf6_const *c, const mfmc_params *p,
 
 /* §3.1, §3.2 (Fy0 at pt->gs) and §4.1, §4.2: the combined forces Fx = Gxa Fx0 (FXC-8)
  * and Fy = Gyk Fy0 + SVyk (FYC-11), with the stage outputs they come from; with fy0g0 not
- * NULL also Fy0 at gamma* = 0 for MZC-5 (its curve in the same set). */
+ * NULL also Fy0 at gamma* = 0 for MZC-5.  In two halves around the force curves:
+ * mfmc_mf6_forces_setup runs the first set and sets up the force curves in k (all but
+ * slot MFMC_MF6_CURVE_T, which the caller fills or marks unused), and, once the caller
+ * has run k, mfmc_mf6_forces_finish combines them; mfmc_mf6_forces does all three. */
+MFMC_MF6_FN void mfmc_mf6_forces_setup(const mfmc_mf6_const *c, const mfmc_params *p,
+                                       const mfmc_mf6_point *pt, mfmc_mf6_fx0_out *fx0,
+                                       mfmc_mf6_fy0_out *fy0, mfmc_mf6_fy0_out *fy0g0,
+                                       double *svyk, mfmc_mf6_curves *k);
+MFMC_MF6_FN void mfmc_mf6_forces_finish(const mfmc_params *p, const mfmc_mf6_point *pt,
+                                        const mfmc_mf6_curves *k, mfmc_mf6_fx0_out *fx0,
+                                        mfmc_mf6_fy0_out *fy0, mfmc_mf6_fy0_out *fy0g0,
+                                        double svyk, double *gxa, double *gyk, double *fx,
+                                        double *fy);
 MFMC_MF6_FN void mfmc_mf6_forces(const mfmc_mf6_const *c, const mfmc_params *p,
                                  const mfmc_mf6_point *pt, mfmc_mf6_fx0_out *fx0,
                                  mfmc_mf6_fy0_out *fy0, mfmc_mf6_fy0_out *fy0g0, double *gxa,

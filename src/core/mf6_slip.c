@@ -40,23 +40,14 @@ MFMC_MF6_LOCAL double mf_curve(double b, double c, double e, double x, int cosin
  */
 MFMC_MF6_FN void mfmc_mf6_curves_run(mfmc_mf6_curves *k, int n, int curvature)
 {
-    /* (clang: its own vectoriser, which the pragma would only make warn where it cannot) */
     if (curvature) {
-#if MFMC_MF6_VECTOR && defined(__GNUC__)
-#pragma GCC unroll 8
-#elif defined(__GNUC__) && !defined(__clang__)
-#pragma omp simd
-#endif
+        MFMC_MF6_SIDE_BY_SIDE
         for (int i = 0; i < n; i++)
             k->y[i] = mf_curve(k->b[i], k->c[i], k->e[i], k->x[i], k->cosine[i]);
     } else {
         /* every E is 0: mf_arg's C atan(Bx) without the curvature term's atan, which a
          * vector lane would otherwise compute (and wait for) before discarding it */
-#if MFMC_MF6_VECTOR && defined(__GNUC__)
-#pragma GCC unroll 8
-#elif defined(__GNUC__) && !defined(__clang__)
-#pragma omp simd
-#endif
+        MFMC_MF6_SIDE_BY_SIDE
         for (int i = 0; i < n; i++)
             k->y[i] = vm_sin_or_cos(k->c[i] * vm_atan(k->b[i] * k->x[i]), k->cosine[i]);
     }
@@ -405,8 +396,9 @@ MFMC_MF6_FN double mfmc_mf6_gyk(const mfmc_params *p, const mfmc_mf6_point *pt, 
                                 double *svyk)
 {
     mfmc_mf6_curves k;
-    mfmc_mf6_svyk_setup(p, pt, &k, MFMC_MF6_CURVE_UNUSED);
-    mfmc_mf6_gyk_setup(p, pt, muy, curve_one(&k, MFMC_MF6_CURVE_UNUSED), svyk, &k);
+    /* (FYC-2's sine in a slot the Gyk curves do not use) */
+    mfmc_mf6_svyk_setup(p, pt, &k, MFMC_MF6_CURVE_FX0);
+    mfmc_mf6_gyk_setup(p, pt, muy, curve_one(&k, MFMC_MF6_CURVE_FX0), svyk, &k);
     k.y[MFMC_MF6_CURVE_GYK] = curve_one(&k, MFMC_MF6_CURVE_GYK);
     k.y[MFMC_MF6_CURVE_GYK0] = curve_one(&k, MFMC_MF6_CURVE_GYK0);
     return mfmc_mf6_gyk_finish(p, pt, &k);

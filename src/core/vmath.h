@@ -27,6 +27,7 @@
  *   vm_atan    0.71 ulp  whole double range
  *   vm_sin     2.02 ulp  |x| <= 2^20; finite, |.| <= 1 beyond
  *   vm_cos     1.94 ulp  |x| <= 2^20 (idem)
+ *   vm_sin_or_cos        vm_sin or vm_cos chosen per call (their one body): the same bits
  *   vm_sincos  1.07 ulp  |x| <= 2^20 (idem); not the same bits as vm_sin, vm_cos
  *   vm_tan     2.17 ulp  |x| <= 2^20; finite beyond
  *   vm_exp     0.81 ulp  whole range (subnormal results in units of 2^-1074)
