@@ -3,7 +3,7 @@
  * used by a tyre whose processor has it (mfmc_tyre_create sets mf6_v3; evaluate.c
  * dispatches).
  *
- * Why: one point's seven Magic Formula curves run as one short vector loop
+ * Why: one point's Magic Formula curves run as short vector loops
  * (mfmc_mf6_curves_run).  Baseline x86-64 (SSE2) has no 64-bit integer compares, so
  * the kernels of vmath.h do not vectorise there, and the loop runs lane by lane; with
  * AVX2 it runs four lanes at a time, which takes about a third off the scalar call.
@@ -12,7 +12,7 @@
  * mf6_vertical.c and standard.c, included below -- as static functions of this file under
  * the x86-64-v3 target.  Floating-point contraction is off (src/CMakeLists.txt), so FMA is
  * never formed, and a vector lane performs the scalar operations: the entries give the
- * baseline build's doubles bit for bit (tests/test_core_mf6_isa.c compares them).
+ * baseline build's doubles bit for bit (tests/test_core_wheel_entries.c compares them).
  */
 #include <math.h>
 #include <stdint.h>

@@ -34,7 +34,7 @@ MFMC_MF6_LOCAL double mf_curve(double b, double c, double e, double x, int cosin
  * coefficients of its curves, mfmc_mf6_curves_run evaluates them all, and the stage's
  * finish combines the values.  The curves do not depend on one another, so the scalar
  * call runs them as one short vector loop (lanes of the same kernel side by side instead
- * of seven dependent chains one after another); a lane performs the operations of
+ * of eight dependent chains one after another); a lane performs the operations of
  * mf_curve, so the values are the same as one at a time.  The vectorised batch, whose
  * lanes are points, unrolls the loop instead.
  */
