@@ -24,6 +24,10 @@ target_include_directories(mfmc_layer_obj PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_compile_options(mfmc_core_obj PRIVATE
   $<$<C_COMPILER_ID:GNU,Clang>:-ffp-contract=off -fno-math-errno -fno-trapping-math
   -fopenmp-simd>)
+# The x86-64-v3 copy of the scalar entries exists for speed: at -O3 in every optimised build
+# (at -O2 gcc 12 leaves the curve loops, once inlined, unvectorised; src/core/mf6.h).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/core/mf6_scalar_v3.c PROPERTIES
+  COMPILE_OPTIONS "$<$<AND:$<C_COMPILER_ID:GNU>,$<NOT:$<CONFIG:Debug>>>:-O3>")
 foreach(t mfmc_core_obj mfmc_layer_obj)
   set_target_properties(${t} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_link_libraries(${t} PRIVATE mfmc_warnings)

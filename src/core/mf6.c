@@ -416,11 +416,7 @@ MFMC_MF6_FN int mfmc_mf6_eval_point(const mfmc_mf6_const *c, const mfmc_params *
     {
         const double a[2] = {mz0.ar, mz0.at};
         double eq[2];
-        MFMC_MF6_SIDE_BY_SIDE
-        for (int i = 0; i < 2; i++) {
-            const double ta = vm_tan(a[i]);
-            eq[i] = vm_atan(sqrt(ta * ta + kk2));
-        }
+        mfmc_mf6_equivalent_slips(a, kk2, eq);
         areq = eq[0] * mfmc_mf6_sgn(mz0.ar);                                  /* MZC-1 */
         ateq = eq[1] * mfmc_mf6_sgn(mz0.at);                                  /* MZC-2 */
     }

@@ -44,6 +44,18 @@
 #define MFMC_MF6_SIDE_BY_SIDE /* (clang: its own vectoriser decides) */
 #endif
 
+/* On a function that holds such a loop: every call in it inlined (the kernels of vmath.h
+ * included), which the loop needs in order to vectorise -- at -O2 gcc would otherwise call
+ * some kernels out of line and run the loop lane by lane -- and the function itself inlined
+ * into its callers in the same file: called out of line, its vector loads of the slots the
+ * caller has just stored one by one wait for those stores to retire (measured: the scalar
+ * call 30 % slower).  The declarations in this header make the definition external. */
+#if defined(__GNUC__)
+#define MFMC_MF6_INLINE_ALL __attribute__((flatten, always_inline)) inline
+#else
+#define MFMC_MF6_INLINE_ALL
+#endif
+
 /* sgn, and sgn+ (sgn+(0) = +1) of mf6-equations.md §0 */
 static inline double mfmc_mf6_sgn(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
 static inline double mfmc_mf6_sgnp(double x) { return x < 0.0 ? -1.0 : 1.0; }
@@ -307,6 +319,10 @@ MFMC_MF6_FN double mfmc_mf6_kya(const mfmc_mf6_const *c, const mfmc_params *p,
 /* Evaluate the curves in slots 0 ... n - 1 of k (y from b, c, e, x, cosine); curvature 0
  * promises that every E is 0 (the first set). */
 MFMC_MF6_FN void mfmc_mf6_curves_run(mfmc_mf6_curves *k, int n, int curvature);
+
+/* MZC-1, MZC-2 without the signs: atan(sqrt(tan^2 a[i] + kk2)) for the two angles a
+ * (alpha_r, alpha_t), side by side. */
+MFMC_MF6_FN void mfmc_mf6_equivalent_slips(const double a[2], double kk2, double eq[2]);
 
 /* FY0-1 in two parts around its sine: the curve in the given slot, then Kya from its
  * value y; FYC-2's sine in the given slot. */

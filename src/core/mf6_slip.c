@@ -38,7 +38,8 @@ MFMC_MF6_LOCAL double mf_curve(double b, double c, double e, double x, int cosin
  * mf_curve, so the values are the same as one at a time.  The vectorised batch, whose
  * lanes are points, unrolls the loop instead.
  */
-MFMC_MF6_FN void mfmc_mf6_curves_run(mfmc_mf6_curves *k, int n, int curvature)
+MFMC_MF6_FN MFMC_MF6_INLINE_ALL void mfmc_mf6_curves_run(mfmc_mf6_curves *k, int n,
+                                                         int curvature)
 {
     if (curvature) {
         MFMC_MF6_SIDE_BY_SIDE
@@ -50,6 +51,16 @@ MFMC_MF6_FN void mfmc_mf6_curves_run(mfmc_mf6_curves *k, int n, int curvature)
         MFMC_MF6_SIDE_BY_SIDE
         for (int i = 0; i < n; i++)
             k->y[i] = vm_sin_or_cos(k->c[i] * vm_atan(k->b[i] * k->x[i]), k->cosine[i]);
+    }
+}
+
+MFMC_MF6_FN MFMC_MF6_INLINE_ALL void mfmc_mf6_equivalent_slips(const double a[2],
+                                                               double kk2, double eq[2])
+{
+    MFMC_MF6_SIDE_BY_SIDE
+    for (int i = 0; i < 2; i++) {
+        const double ta = vm_tan(a[i]);
+        eq[i] = vm_atan(sqrt(ta * ta + kk2));
     }
 }
 

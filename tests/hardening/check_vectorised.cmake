@@ -52,7 +52,10 @@ execute_process(COMMAND ${OBJDUMP} -d --no-show-raw-insn ${obj_v3} OUTPUT_VARIAB
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "${OBJDUMP} failed on ${obj_v3}")
 endif()
-if(asm_v3 MATCHES "<mfmc_mf6_forces>:")
+# The copy exists exactly where the batch has kernels per instruction set (gcc on x86-64,
+# a build for a smaller instruction set than AVX2); its functions may be inlined away, so
+# the batch's layout, not a symbol of the copy, says whether to expect it.
+if(asm MATCHES "<mf61_111_avx2>:")
   string(REGEX MATCHALL "vdivpd[^\n]*%ymm" ymm_v3 "${asm_v3}")
   list(LENGTH ymm_v3 n_ymm_v3)
   message("mf6_scalar_v3.c: ${n_ymm_v3} packed divisions on ymm (AVX2)")
