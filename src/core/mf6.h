@@ -50,7 +50,9 @@
  * into its callers in the same file: called out of line, its vector loads of the slots the
  * caller has just stored one by one wait for those stores to retire (measured: the scalar
  * call 30 % slower).  The declarations in this header make the definition external. */
-#if defined(__GNUC__)
+#if defined(__GNUC__) && MFMC_MF6_VECTOR
+#define MFMC_MF6_INLINE_ALL __attribute__((flatten)) /* (MFMC_MF6_FN inlines already) */
+#elif defined(__GNUC__)
 #define MFMC_MF6_INLINE_ALL __attribute__((flatten, always_inline)) inline
 #else
 #define MFMC_MF6_INLINE_ALL
