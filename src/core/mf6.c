@@ -314,19 +314,18 @@ MFMC_MF6_FN void mfmc_mf6_forces_setup(const mfmc_mf6_const *c, const mfmc_param
     mfmc_mf6_gyk_setup(p, pt, fy0->muy, first.y[MFMC_MF6_FIRST_SVYK], svyk, k);
 }
 
-MFMC_MF6_FN void mfmc_mf6_forces_finish(const mfmc_params *p, const mfmc_mf6_point *pt,
-                                        const mfmc_mf6_curves *k, mfmc_mf6_fx0_out *fx0,
-                                        mfmc_mf6_fy0_out *fy0, mfmc_mf6_fy0_out *fy0g0,
-                                        double svyk, double *gxa, double *gyk, double *fx,
-                                        double *fy)
+MFMC_MF6_FN void mfmc_mf6_forces_finish(const mfmc_mf6_point *pt, const mfmc_mf6_curves *k,
+                                        mfmc_mf6_fx0_out *fx0, mfmc_mf6_fy0_out *fy0,
+                                        mfmc_mf6_fy0_out *fy0g0, double svyk, double *gxa,
+                                        double *gyk, double *fx, double *fy)
 {
     mfmc_mf6_fx0_finish(pt, k, fx0);
     mfmc_mf6_fy0_finish(pt, k, MFMC_MF6_CURVE_FY0, fy0);
     if (fy0g0)
         mfmc_mf6_fy0_finish(pt, k, MFMC_MF6_CURVE_FY0G0, fy0g0);
-    *gxa = mfmc_mf6_gxa_finish(p, k);
+    *gxa = mfmc_mf6_gxa_finish(k);
     *fx = *gxa * fx0->fx0;                                        /* FXC-8 */
-    *gyk = mfmc_mf6_gyk_finish(p, pt, k);
+    *gyk = mfmc_mf6_gyk_finish(k);
     *fy = *gyk * fy0->fy0 + svyk;                                 /* FYC-11 */
 }
 
@@ -339,7 +338,7 @@ MFMC_MF6_FN void mfmc_mf6_forces(const mfmc_mf6_const *c, const mfmc_params *p,
     mfmc_mf6_forces_setup(c, p, pt, fx0, fy0, fy0g0, svyk, &k);
     mfmc_mf6_curve_unused(&k, MFMC_MF6_CURVE_T);
     mfmc_mf6_curves_run(&k, MFMC_MF6_NCURVES, 1); /* the curves side by side */
-    mfmc_mf6_forces_finish(p, pt, &k, fx0, fy0, fy0g0, *svyk, gxa, gyk, fx, fy);
+    mfmc_mf6_forces_finish(pt, &k, fx0, fy0, fy0g0, *svyk, gxa, gyk, fx, fy);
 }
 
 MFMC_MF6_FN int mfmc_mf6_eval_forces(const mfmc_mf6_const *c, const mfmc_params *p,
@@ -393,6 +392,7 @@ MFMC_MF6_FN int mfmc_mf6_eval_point(const mfmc_mf6_const *c, const mfmc_params *
     mfmc_mf6_point pt;
     mfmc_mf6_fx0_out fx0;
     mfmc_mf6_fy0_out fy0, fy0g0;
+    mfmc_mf6_fy0_out *const fy0g0p = family == MFMC_FAMILY_MF52 ? NULL : &fy0g0; /* MZC-5 */
     mfmc_mf6_mz0_out mz0;
     double gxa, gyk, svyk, fx, fy, mx, my, mz, t, mzr, s;
     double kyap, kk2, areq, ateq, u;
@@ -404,8 +404,7 @@ MFMC_MF6_FN int mfmc_mf6_eval_point(const mfmc_mf6_const *c, const mfmc_params *
 
     /* §3.1, §3.2 pure slip and §4.1, §4.2 combined forces up to their curves, with the Fy0
      * at gamma* = 0 of MZC-5 (MF 6.x) */
-    mfmc_mf6_forces_setup(c, p, &pt, &fx0, &fy0, family == MFMC_FAMILY_MF52 ? NULL : &fy0g0,
-                          &svyk, &k);
+    mfmc_mf6_forces_setup(c, p, &pt, &fx0, &fy0, fy0g0p, &svyk, &k);
     /* §3.3: needs the set-up of Fy0 only */
     mfmc_mf6_mz0(c, p, &pt, &fy0, &mz0);
 
@@ -423,8 +422,8 @@ MFMC_MF6_FN int mfmc_mf6_eval_point(const mfmc_mf6_const *c, const mfmc_params *
     /* MZC-6: t = Dt MFcos(Bt, Ct, Et; alpha_t,eq) cos(alpha') LFZO */
     mfmc_mf6_curve_set(&k, MFMC_MF6_CURVE_T, mz0.bt, mz0.ct, mz0.et, ateq, 1);
     mfmc_mf6_curves_run(&k, MFMC_MF6_NCURVES, 1); /* the curves side by side */
-    mfmc_mf6_forces_finish(p, &pt, &k, &fx0, &fy0, family == MFMC_FAMILY_MF52 ? NULL : &fy0g0,
-                           svyk, &gxa, &gyk, &fx, &fy);                      /* FXC-8, FYC-11 */
+    /* FXC-8, FYC-11 */
+    mfmc_mf6_forces_finish(&pt, &k, &fx0, &fy0, fy0g0p, svyk, &gxa, &gyk, &fx, &fy);
     t = mz0.dt * k.y[MFMC_MF6_CURVE_T] * pt.ca * p->LFZO;
 
     /* §6, §7 */

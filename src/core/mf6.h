@@ -357,12 +357,11 @@ MFMC_MF6_FN void mfmc_mf6_fy0_finish(const mfmc_mf6_point *pt, const mfmc_mf6_cu
  * (FXC-6, FXC-7) and Gyk (FYC-8, FYC-9). */
 MFMC_MF6_FN void mfmc_mf6_gxa_setup(const mfmc_params *p, const mfmc_mf6_point *pt,
                                     mfmc_mf6_curves *k);
-MFMC_MF6_FN double mfmc_mf6_gxa_finish(const mfmc_params *p, const mfmc_mf6_curves *k);
+MFMC_MF6_FN double mfmc_mf6_gxa_finish(const mfmc_mf6_curves *k);
 MFMC_MF6_FN void mfmc_mf6_gyk_setup(const mfmc_params *p, const mfmc_mf6_point *pt,
                                     double muy, double svyk_sine, double *svyk,
                                     mfmc_mf6_curves *k);
-MFMC_MF6_FN double mfmc_mf6_gyk_finish(const mfmc_params *p, const mfmc_mf6_point *pt,
-                                       const mfmc_mf6_curves *k);
+MFMC_MF6_FN double mfmc_mf6_gyk_finish(const mfmc_mf6_curves *k);
 
 /* The single stages, each with its own curves (the white-box tests' entries):
  * §3.1 Fx0 (FX0-1 ... FX0-12). */
@@ -390,11 +389,10 @@ MFMC_MF6_FN void mfmc_mf6_forces_setup(const mfmc_mf6_const *c, const mfmc_param
                                        const mfmc_mf6_point *pt, mfmc_mf6_fx0_out *fx0,
                                        mfmc_mf6_fy0_out *fy0, mfmc_mf6_fy0_out *fy0g0,
                                        double *svyk, mfmc_mf6_curves *k);
-MFMC_MF6_FN void mfmc_mf6_forces_finish(const mfmc_params *p, const mfmc_mf6_point *pt,
-                                        const mfmc_mf6_curves *k, mfmc_mf6_fx0_out *fx0,
-                                        mfmc_mf6_fy0_out *fy0, mfmc_mf6_fy0_out *fy0g0,
-                                        double svyk, double *gxa, double *gyk, double *fx,
-                                        double *fy);
+MFMC_MF6_FN void mfmc_mf6_forces_finish(const mfmc_mf6_point *pt, const mfmc_mf6_curves *k,
+                                        mfmc_mf6_fx0_out *fx0, mfmc_mf6_fy0_out *fy0,
+                                        mfmc_mf6_fy0_out *fy0g0, double svyk, double *gxa,
+                                        double *gyk, double *fx, double *fy);
 MFMC_MF6_FN void mfmc_mf6_forces(const mfmc_mf6_const *c, const mfmc_params *p,
                                  const mfmc_mf6_point *pt, mfmc_mf6_fx0_out *fx0,
                                  mfmc_mf6_fy0_out *fy0, mfmc_mf6_fy0_out *fy0g0, double *gxa,

@@ -345,13 +345,14 @@ MFMC_MF6_FN void mfmc_mf6_gxa_setup(const mfmc_params *p, const mfmc_mf6_point *
     mfmc_mf6_curve_set(k, MFMC_MF6_CURVE_GXA0, bxa, cxa, exa, shxa, 1);    /* FXC-7 */
 }
 
-MFMC_MF6_FN double mfmc_mf6_gxa_finish(const mfmc_params *p, const mfmc_mf6_curves *k)
+MFMC_MF6_FN double mfmc_mf6_gxa_finish(const mfmc_mf6_curves *k)
 {
-    /* FXC-6, FXC-7 (Gxa0 = cos(0) = 1 exactly when SHxa = 0) */
+    /* FXC-6, FXC-7 (Gxa0 = cos(0) = 1 exactly when SHxa, the Gxa0 curve's input, is 0) */
     /* (the vectorised batch always divides: mf_cos(., 0) is exactly 1, and a select on a
      * coefficient would not vectorise) */
     return k->y[MFMC_MF6_CURVE_GXA] /
-           ((MFMC_MF6_VECTOR || p->RHX1 != 0.0) ? k->y[MFMC_MF6_CURVE_GXA0] : 1.0);
+           ((MFMC_MF6_VECTOR || k->x[MFMC_MF6_CURVE_GXA0] != 0.0) ? k->y[MFMC_MF6_CURVE_GXA0]
+                                                                 : 1.0);
 }
 
 MFMC_MF6_FN double mfmc_mf6_gxa(const mfmc_params *p, const mfmc_mf6_point *pt)
@@ -360,7 +361,7 @@ MFMC_MF6_FN double mfmc_mf6_gxa(const mfmc_params *p, const mfmc_mf6_point *pt)
     mfmc_mf6_gxa_setup(p, pt, &k);
     k.y[MFMC_MF6_CURVE_GXA] = curve_one(&k, MFMC_MF6_CURVE_GXA);
     k.y[MFMC_MF6_CURVE_GXA0] = curve_one(&k, MFMC_MF6_CURVE_GXA0);
-    return mfmc_mf6_gxa_finish(p, &k);
+    return mfmc_mf6_gxa_finish(&k);
 }
 
 MFMC_MF6_FN void mfmc_mf6_svyk_setup(const mfmc_params *p, const mfmc_mf6_point *pt,
@@ -395,12 +396,11 @@ MFMC_MF6_FN void mfmc_mf6_gyk_setup(const mfmc_params *p, const mfmc_mf6_point *
     mfmc_mf6_curve_set(k, MFMC_MF6_CURVE_GYK0, byk, cyk, eyk, shyk, 1);    /* FYC-9 */
 }
 
-MFMC_MF6_FN double mfmc_mf6_gyk_finish(const mfmc_params *p, const mfmc_mf6_point *pt,
-                                       const mfmc_mf6_curves *k)
+MFMC_MF6_FN double mfmc_mf6_gyk_finish(const mfmc_mf6_curves *k)
 {
-    /* FYC-8, FYC-9 (Gyk0 = 1 exactly when SHyk = 0; SHyk as FYC-3 forms it) */
-    const double shyk = p->RHY1 + p->RHY2 * pt->dfz;
-    return k->y[MFMC_MF6_CURVE_GYK] / (shyk != 0.0 ? k->y[MFMC_MF6_CURVE_GYK0] : 1.0);
+    /* FYC-8, FYC-9 (Gyk0 = 1 exactly when SHyk, the Gyk0 curve's input, is 0) */
+    return k->y[MFMC_MF6_CURVE_GYK] /
+           (k->x[MFMC_MF6_CURVE_GYK0] != 0.0 ? k->y[MFMC_MF6_CURVE_GYK0] : 1.0);
 }
 
 MFMC_MF6_FN double mfmc_mf6_gyk(const mfmc_params *p, const mfmc_mf6_point *pt, double muy,
@@ -412,7 +412,7 @@ MFMC_MF6_FN double mfmc_mf6_gyk(const mfmc_params *p, const mfmc_mf6_point *pt, 
     mfmc_mf6_gyk_setup(p, pt, muy, curve_one(&k, MFMC_MF6_CURVE_FX0), svyk, &k);
     k.y[MFMC_MF6_CURVE_GYK] = curve_one(&k, MFMC_MF6_CURVE_GYK);
     k.y[MFMC_MF6_CURVE_GYK0] = curve_one(&k, MFMC_MF6_CURVE_GYK0);
-    return mfmc_mf6_gyk_finish(p, pt, &k);
+    return mfmc_mf6_gyk_finish(&k);
 }
 
 MFMC_MF6_FN double mfmc_mf6_cr_arg(const mfmc_params *p, const mfmc_mf6_point *pt,
