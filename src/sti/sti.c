@@ -22,6 +22,7 @@
 #include "mfmc/params.h"
 #include "mfmc/sti.h"
 #include "mfmc/tir.h"
+#include "sti_finite.h"
 
 _Static_assert(MFMC_STI_V_TWO_A == MFMC_STI_NVARS_MIN - 1,
                "the 40 required VARINF channels end with TWO_A");
@@ -529,19 +530,14 @@ static const char *const dis_names[3] = {"DIS(1)", "DIS(2)", "DIS(3)"};
 /* Finite-input check naming the first bad argument. */
 static int check_motion(const sti_motion *m, char *why, size_t n)
 {
-    double z = 0.0;
     if (!m->dis || !m->tramat || !m->vel || !m->omega || !m->omegar) {
         snprintf(why, n, "DIS, TRAMAT, VEL, OMEGA and OMEGAR must be given");
         return 0;
     }
-    /* x * 0 is +-0 for a finite x and NaN for NaN or +-Inf: one test for the 19 values in
-     * the common case, the loops below only to name the bad one */
-    for (int i = 0; i < 3; i++)
-        z += m->dis[i] * 0.0 + m->vel[i] * 0.0 + m->omega[i] * 0.0;
-    for (int i = 0; i < 9; i++)
-        z += m->tramat[i] * 0.0;
-    z += *m->omegar * 0.0;
-    if (z == 0.0)
+    /* the common case at a few branches; the loops below only name the bad value */
+    if (mfmc_sti_all_finite(m->dis, 3) && mfmc_sti_all_finite(m->tramat, 9) &&
+        mfmc_sti_all_finite(m->vel, 3) && mfmc_sti_all_finite(m->omega, 3) &&
+        mfmc_sti_all_finite(m->omegar, 1))
         return 1;
     for (int i = 0; i < 3; i++)
         if (!isfinite(m->dis[i])) {

@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "mfmc/sti.h"
+#include "sti_finite.h"
 
 static double dot3(const double *a, const double *b)
 {
@@ -38,15 +39,6 @@ static void rotate(const double *t, const double *w, double *v)
         v[i] = t[i] * w[0] + t[i + 3] * w[1] + t[i + 6] * w[2];
 }
 
-/* x * 0 is +-0 for a finite x and NaN for NaN or +-Inf, so the sum is 0 exactly when
- * every value is finite (one branch instead of one per value). */
-static int all_finite(const double *p, int n)
-{
-    double z = 0.0;
-    for (int i = 0; i < n; i++)
-        z += p[i] * 0.0;
-    return z == 0.0;
-}
 
 int mfmc_sti_kinematics_compute(const double *dis, const double *tramat, const double *vel,
                                 const double *omega, double omegar, const double *road_point,
@@ -57,9 +49,9 @@ int mfmc_sti_kinematics_compute(const double *dis, const double *tramat, const d
 
     if (!dis || !tramat || !vel || !omega || !road_point || !road_normal || !k)
         return MFMC_EINVAL;
-    if (!all_finite(dis, 3) || !all_finite(tramat, 9) || !all_finite(vel, 3) ||
-        !all_finite(omega, 3) || !isfinite(omegar) || !all_finite(road_point, 3) ||
-        !all_finite(road_normal, 3))
+    if (!mfmc_sti_all_finite(dis, 3) || !mfmc_sti_all_finite(tramat, 9) ||
+        !mfmc_sti_all_finite(vel, 3) || !mfmc_sti_all_finite(omega, 3) || !isfinite(omegar) ||
+        !mfmc_sti_all_finite(road_point, 3) || !mfmc_sti_all_finite(road_normal, 3))
         return MFMC_EDOMAIN;
     /* TRAMAT must be a proper rotation: orthonormal columns, det = +1. */
     for (int i = 0; i < 3; i++)
@@ -116,7 +108,7 @@ int mfmc_sti_kinematics_compute(const double *dis, const double *tramat, const d
 
     {
         double chk[6] = {r.h, r.dhdt, r.gamma, r.vx, r.vy, r.omega};
-        if (!all_finite(chk, 6) || !all_finite(r.contact, 3))
+        if (!mfmc_sti_all_finite(chk, 6) || !mfmc_sti_all_finite(r.contact, 3))
             return MFMC_EDOMAIN;
     }
     *k = r;
