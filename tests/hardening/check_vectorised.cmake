@@ -21,15 +21,26 @@ endforeach()
 if(NOT obj OR NOT obj_v3)
   message(FATAL_ERROR "the objects of mf6_batch.c and mf6_scalar_v3.c are not among ${OBJS}")
 endif()
-execute_process(COMMAND ${OBJDUMP} -d --no-show-raw-insn ${obj} OUTPUT_VARIABLE asm
-                RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "${OBJDUMP} failed on ${obj}")
-endif()
-string(REGEX MATCHALL "vdivpd[^\n]*%ymm" ymm "${asm}")
-string(REGEX MATCHALL "vdivpd[^\n]*%zmm" zmm "${asm}")
-list(LENGTH ymm n_ymm)
-list(LENGTH zmm n_zmm)
+# The disassembly of object file o into variable out.
+function(disassemble o out)
+  execute_process(COMMAND ${OBJDUMP} -d --no-show-raw-insn ${o} OUTPUT_VARIABLE text
+                  RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${OBJDUMP} failed on ${o}")
+  endif()
+  set(${out} "${text}" PARENT_SCOPE)
+endfunction()
+
+# The number of packed double divisions on register class reg (ymm, zmm) in text.
+function(count_packed_divisions text reg out)
+  string(REGEX MATCHALL "vdivpd[^\n]*%${reg}" hits "${text}")
+  list(LENGTH hits n)
+  set(${out} ${n} PARENT_SCOPE)
+endfunction()
+
+disassemble(${obj} asm)
+count_packed_divisions("${asm}" ymm n_ymm)
+count_packed_divisions("${asm}" zmm n_zmm)
 message("mf6_batch.c: ${n_ymm} packed divisions on ymm (AVX2), ${n_zmm} on zmm (AVX-512)")
 # kernels per instruction set (<mf61_111_avx2> ...), or one set for a build that itself
 # targets AVX2 or more (<mf61_111_native>)
@@ -47,17 +58,12 @@ if(NOT n_calls EQUAL 0)
   message(FATAL_ERROR "the batch kernel calls out of line (not all inlined):${calls}")
 endif()
 
-execute_process(COMMAND ${OBJDUMP} -d --no-show-raw-insn ${obj_v3} OUTPUT_VARIABLE asm_v3
-                RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "${OBJDUMP} failed on ${obj_v3}")
-endif()
+disassemble(${obj_v3} asm_v3)
 # The copy exists exactly where the batch has kernels per instruction set (gcc on x86-64,
 # a build for a smaller instruction set than AVX2); its functions may be inlined away, so
 # the batch's layout, not a symbol of the copy, says whether to expect it.
 if(asm MATCHES "<mf61_111_avx2>:")
-  string(REGEX MATCHALL "vdivpd[^\n]*%ymm" ymm_v3 "${asm_v3}")
-  list(LENGTH ymm_v3 n_ymm_v3)
+  count_packed_divisions("${asm_v3}" ymm n_ymm_v3)
   message("mf6_scalar_v3.c: ${n_ymm_v3} packed divisions on ymm (AVX2)")
   if(n_ymm_v3 EQUAL 0)
     message(FATAL_ERROR "the curves of the x86-64-v3 scalar entries are not vectorised")
