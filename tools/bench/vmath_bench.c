@@ -115,25 +115,20 @@ static SCALAR_LOOP void c_sincos(void)
     for (int i = 0; i < CHAIN_N; i++) x = 1.3 + 0.3*(sin(x) + cos(x));
     out1[0] = x;
 }
-/* the shape of the Magic Formula: D sin(C atan(B x - E (B x - atan(B x)))) */
-static SCALAR_LOOP void c_vm_mf(void)
-{
-    double x = out2[0] * 0.0 + 0.1;
-    for (int i = 0; i < CHAIN_N; i++) {
-        double bx = 10.0*x;
-        x = 0.1 + 0.05*vm_sin(1.6*vm_atan(bx - 0.3*(bx - vm_atan(bx))));
+/* the shape of the Magic Formula: D sin(C atan(B x - E (B x - atan(B x)))), with the sine
+ * and arctangent SIN, ATAN */
+#define MF_CHAIN(name, SIN, ATAN)                                                       \
+    static SCALAR_LOOP void name(void)                                                  \
+    {                                                                                   \
+        double x = out2[0] * 0.0 + 0.1;                                                 \
+        for (int i = 0; i < CHAIN_N; i++) {                                             \
+            double bx = 10.0*x;                                                         \
+            x = 0.1 + 0.05*SIN(1.6*ATAN(bx - 0.3*(bx - ATAN(bx))));                     \
+        }                                                                               \
+        out1[0] = x;                                                                    \
     }
-    out1[0] = x;
-}
-static SCALAR_LOOP void c_mf(void)
-{
-    double x = out2[0] * 0.0 + 0.1;
-    for (int i = 0; i < CHAIN_N; i++) {
-        double bx = 10.0*x;
-        x = 0.1 + 0.05*sin(1.6*atan(bx - 0.3*(bx - atan(bx))));
-    }
-    out1[0] = x;
-}
+MF_CHAIN(c_vm_mf, vm_sin, vm_atan)
+MF_CHAIN(c_mf, sin, atan)
 
 static double time_loop(void (*f)(void), int reps)
 {
