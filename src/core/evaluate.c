@@ -258,12 +258,12 @@ static int finish(mfmc_tyre *t, const mfmc_setup *s, int st, mfmc_result *tmp,
         return st;
     if (s->mirror != 1.0) /* x * 1 is x, bit for bit */
         mfmc_result_mirror(tmp, s->mirror);
-    if (mfmc_result_sanitise(tmp))
-        st = mfmc_fail(t, MFMC_WARNING, "a non-finite intermediate value was replaced by 0");
-    if (tmp->flags & MFMC_FLAG_CLIPPED)
-        st = MFMC_WARNING;
     /* a successful call writes nothing into the handle, so threads may share it */
     *out = *tmp;
+    if (mfmc_result_sanitise_stored(out, MFMC_RESULT_NDOUBLES))
+        st = mfmc_fail(t, MFMC_WARNING, "a non-finite intermediate value was replaced by 0");
+    if (out->flags & MFMC_FLAG_CLIPPED)
+        st = MFMC_WARNING;
     return st;
 }
 

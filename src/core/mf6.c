@@ -10,6 +10,7 @@
 #include <stdio.h>
 
 #include "internal.h"
+#include "result.h"
 
 #define REQUIRE(cond, ...)                         \
     do {                                           \
@@ -282,6 +283,16 @@ MFMC_MF6_LOCAL double finite_or_zero(double x, int *bad)
     return 0.0;
 }
 
+/* A column of mfmc_mf6_eval_point.  The vector kernel (mf6_batch.c) replaces each value
+ * on its own, in selects.  The scalar call stores them as they are and sums x - x over
+ * them (0 exactly when every one is finite); only when the sum is not 0 are the stored
+ * columns rewritten (result.h), which a call almost never has to do. */
+#if MFMC_MF6_VECTOR
+#define MF6_COLUMN(field, x) (out->field = finite_or_zero((x), &bad))
+#else
+#define MF6_COLUMN(field, x) (out->field = (x), nonfinite += out->field - out->field)
+#endif
+
 MFMC_MF6_FN void mfmc_mf6_forces_setup(const mfmc_mf6_const *c, const mfmc_params *p,
                                        const mfmc_mf6_point *pt, mfmc_mf6_fx0_out *fx0,
                                        mfmc_mf6_fy0_out *fy0, mfmc_mf6_fy0_out *fy0g0,
@@ -399,6 +410,9 @@ MFMC_MF6_FN int mfmc_mf6_eval_point(const mfmc_mf6_const *c, const mfmc_params *
     mfmc_mf6_curves k;
     double rho, rl, cz, two_a, two_b, cxc, cyc, sigx, sigy;
     int bad = 0, st = MFMC_OK;
+#if !MFMC_MF6_VECTOR
+    double nonfinite = 0.0; /* the sum of x - x over the columns: 0 when all are finite */
+#endif
 
     mfmc_mf6_point_init(c, p, family, in, &pt);
 
@@ -460,37 +474,42 @@ MFMC_MF6_FN int mfmc_mf6_eval_point(const mfmc_mf6_const *c, const mfmc_params *
     mfmc_mf6_patch(c, p, &pt, &two_a, &two_b);
     mfmc_mf6_relax(c, p, &pt, fx0.kxk, fy0.kya, &cxc, &cyc, &sigx, &sigy);
 
-    /* §10: the 30 columns */
-    out->fx = finite_or_zero(fx, &bad);
-    out->fy = finite_or_zero(fy, &bad);
+    /* §10: the 30 columns (MF6_COLUMN: a non-finite value is replaced by 0, the last line
+     * of defence of src/core/mf6.md; in the scalar call one test of all of them at the end) */
+    MF6_COLUMN(fx, fx);
+    MF6_COLUMN(fy, fy);
     out->fz = pt.fz_u;
-    out->mx = finite_or_zero(mx, &bad);
-    out->my = finite_or_zero(my, &bad);
-    out->mz = finite_or_zero(mz, &bad);
+    MF6_COLUMN(mx, mx);
+    MF6_COLUMN(my, my);
+    MF6_COLUMN(mz, mz);
     out->kappa = pt.kappa_out;
     out->alpha = pt.alpha_out;
     out->gamma = pt.gamma_in;
     out->phit = pt.phit;
     out->vx = pt.vx;
     out->pressure = pt.p;
-    out->re = finite_or_zero(pt.re, &bad);
-    out->rho = finite_or_zero(rho, &bad);
-    out->two_a = finite_or_zero(two_a, &bad);
-    out->t = finite_or_zero(t, &bad);
-    out->mux = finite_or_zero(fx0.mux, &bad);
-    out->muy = finite_or_zero(pt.limits ? fabs(fy0.muy) : fy0.muy, &bad); /* IN-11 */
-    out->omega = finite_or_zero(pt.omega, &bad);
-    out->rl = finite_or_zero(rl, &bad);
-    out->two_b = finite_or_zero(two_b, &bad);
-    out->mzr = finite_or_zero(mzr, &bad);
-    out->cx = finite_or_zero(cxc, &bad);
-    out->cy = finite_or_zero(cyc, &bad);
-    out->cz = finite_or_zero(cz, &bad);
-    out->kya = finite_or_zero(fy0.kya, &bad);
-    out->sigmax = finite_or_zero(sigx, &bad);
-    out->sigmay = finite_or_zero(sigy, &bad);
+    MF6_COLUMN(re, pt.re);
+    MF6_COLUMN(rho, rho);
+    MF6_COLUMN(two_a, two_a);
+    MF6_COLUMN(t, t);
+    MF6_COLUMN(mux, fx0.mux);
+    MF6_COLUMN(muy, pt.limits ? fabs(fy0.muy) : fy0.muy); /* IN-11 */
+    MF6_COLUMN(omega, pt.omega);
+    MF6_COLUMN(rl, rl);
+    MF6_COLUMN(two_b, two_b);
+    MF6_COLUMN(mzr, mzr);
+    MF6_COLUMN(cx, cxc);
+    MF6_COLUMN(cy, cyc);
+    MF6_COLUMN(cz, cz);
+    MF6_COLUMN(kya, fy0.kya);
+    MF6_COLUMN(sigmax, sigx);
+    MF6_COLUMN(sigmay, sigy);
     out->ikya = 0.0; /* RX-5: a batch difference, not defined per point */
-    out->kxk = finite_or_zero(fx0.kxk, &bad);
+    MF6_COLUMN(kxk, fx0.kxk);
+#if !MFMC_MF6_VECTOR
+    if (nonfinite != 0.0)
+        bad = mfmc_result_sanitise_stored(out, MFMC_RESULT_MFEVAL_COLUMNS);
+#endif
     out->flags = 0;
     if (pt.clipped)
         out->flags |= MFMC_FLAG_CLIPPED;

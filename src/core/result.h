@@ -2,12 +2,16 @@
  * result.h -- whole-result operations shared by the scalar calls (evaluate.c) and the
  * vectorised batch (mf6_batch.c): mirroring for a tyre mounted opposite to its TYRESIDE,
  * and the last-resort replacement of non-finite values.  Written field by field (not by
- * walking the struct as an array) so that a result held in registers stays there.
+ * walking the struct as an array) so that a result held in registers stays there; the
+ * scalar calls, whose result is in memory, test it with mfmc_result_sanitise_stored.
  */
 #ifndef MFMC_RESULT_H
 #define MFMC_RESULT_H
 
 #include <math.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <string.h>
 
 #include "mfmc/mfmc.h"
 #include "rotate.h"
@@ -49,6 +53,39 @@ static inline int mfmc_result_sanitise(mfmc_result *r)
 #define MFMC_SANITISE_FIELD(f) r->f = (r->f - r->f == 0.0) ? r->f : 0.0;
     MFMC_RESULT_DOUBLES(MFMC_SANITISE_FIELD)
 #undef MFMC_SANITISE_FIELD
+    return 1;
+}
+
+/* The number of doubles of mfmc_result; they are its first members, contiguous. */
+#define MFMC_COUNT_FIELD(f) +1
+enum { MFMC_RESULT_NDOUBLES = 0 MFMC_RESULT_DOUBLES(MFMC_COUNT_FIELD) };
+#undef MFMC_COUNT_FIELD
+_Static_assert(offsetof(mfmc_result, dv_dt) == (MFMC_RESULT_NDOUBLES - 1) * sizeof(double),
+               "the doubles of mfmc_result are its first members, in MFMC_RESULT_DOUBLES order");
+_Static_assert(offsetof(mfmc_result, kxk) == (MFMC_RESULT_MFEVAL_COLUMNS - 1) * sizeof(double),
+               "the MFeval columns are the first doubles of mfmc_result");
+
+/* mfmc_result_sanitise for a result in memory (the scalar calls), over its first n
+ * doubles: the test is one loop over the stored doubles, in integers, which the compiler
+ * vectorises (adding 1 to the biased exponent carries into the sign bit only for the
+ * all-ones exponent of Inf and NaN); the values are rewritten only when one needs it. */
+static inline int mfmc_result_sanitise_stored(mfmc_result *r, size_t n)
+{
+    unsigned char *b = (unsigned char *)r;
+    uint64_t carry = 0;
+    for (size_t i = 0; i < n; i++) {
+        uint64_t u;
+        memcpy(&u, b + i * sizeof u, sizeof u);
+        carry |= (u & 0x7ff0000000000000u) + 0x0010000000000000u;
+    }
+    if (!(carry >> 63))
+        return 0;
+    for (size_t i = 0; i < n; i++) {
+        double x;
+        memcpy(&x, b + i * sizeof x, sizeof x);
+        x = (x - x == 0.0) ? x : 0.0;
+        memcpy(b + i * sizeof x, &x, sizeof x);
+    }
     return 1;
 }
 
