@@ -296,7 +296,7 @@ MFMC_MF6_LOCAL double finite_or_zero(double x, int *bad)
 MFMC_MF6_FN void mfmc_mf6_forces_setup(const mfmc_mf6_const *c, const mfmc_params *p,
                                        const mfmc_mf6_point *pt, mfmc_mf6_fx0_out *fx0,
                                        mfmc_mf6_fy0_out *fy0, mfmc_mf6_fy0_out *fy0g0,
-                                       double *svyk, mfmc_mf6_curves *k)
+                                       double *svyk, mfmc_mf6_curves *k, double *cos_q6)
 {
     mfmc_mf6_curves first;
 
@@ -307,8 +307,9 @@ MFMC_MF6_FN void mfmc_mf6_forces_setup(const mfmc_mf6_const *c, const mfmc_param
     else
         mfmc_mf6_curve_unused(&first, MFMC_MF6_FIRST_KYA0);
     mfmc_mf6_svyk_setup(p, pt, &first, MFMC_MF6_FIRST_SVYK);
-    mfmc_mf6_curve_unused(&first, MFMC_MF6_FIRST_UNUSED);
+    mfmc_mf6_mx_setup(c, p, pt, &first, MFMC_MF6_FIRST_MX);
     mfmc_mf6_curves_run(&first, MFMC_MF6_NFIRST, 0);
+    *cos_q6 = first.y[MFMC_MF6_FIRST_MX];
 
     /* §3 pure slip and §4.1, §4.2 up to their curves */
     mfmc_mf6_fx0_setup(c, p, pt, fx0, k);
@@ -346,7 +347,8 @@ MFMC_MF6_FN void mfmc_mf6_forces(const mfmc_mf6_const *c, const mfmc_params *p,
                                  double *gyk, double *svyk, double *fx, double *fy)
 {
     mfmc_mf6_curves k;
-    mfmc_mf6_forces_setup(c, p, pt, fx0, fy0, fy0g0, svyk, &k);
+    double cos_q6;
+    mfmc_mf6_forces_setup(c, p, pt, fx0, fy0, fy0g0, svyk, &k, &cos_q6);
     mfmc_mf6_curve_unused(&k, MFMC_MF6_CURVE_T);
     mfmc_mf6_curves_run(&k, MFMC_MF6_NCURVES, 1); /* the curves side by side */
     mfmc_mf6_forces_finish(pt, &k, fx0, fy0, fy0g0, *svyk, gxa, gyk, fx, fy);
@@ -405,7 +407,7 @@ MFMC_MF6_FN int mfmc_mf6_eval_point(const mfmc_mf6_const *c, const mfmc_params *
     mfmc_mf6_fy0_out fy0, fy0g0;
     mfmc_mf6_fy0_out *const fy0g0p = family == MFMC_FAMILY_MF52 ? NULL : &fy0g0; /* MZC-5 */
     mfmc_mf6_mz0_out mz0;
-    double gxa, gyk, svyk, fx, fy, mx, my, mz, t, mzr, s;
+    double gxa, gyk, svyk, fx, fy, mx, my, mz, t, mzr, s, cos_q6;
     double kyap, kk2, areq, ateq, u;
     mfmc_mf6_curves k;
     double rho, rl, cz, two_a, two_b, cxc, cyc, sigx, sigy;
@@ -418,7 +420,7 @@ MFMC_MF6_FN int mfmc_mf6_eval_point(const mfmc_mf6_const *c, const mfmc_params *
 
     /* §3.1, §3.2 pure slip and §4.1, §4.2 combined forces up to their curves, with the Fy0
      * at gamma* = 0 of MZC-5 (MF 6.x) */
-    mfmc_mf6_forces_setup(c, p, &pt, &fx0, &fy0, fy0g0p, &svyk, &k);
+    mfmc_mf6_forces_setup(c, p, &pt, &fx0, &fy0, fy0g0p, &svyk, &k, &cos_q6);
     /* §3.3: needs the set-up of Fy0 only */
     mfmc_mf6_mz0(c, p, &pt, &fy0, &mz0);
 
@@ -441,7 +443,7 @@ MFMC_MF6_FN int mfmc_mf6_eval_point(const mfmc_mf6_const *c, const mfmc_params *
     t = mz0.dt * k.y[MFMC_MF6_CURVE_T] * pt.ca * p->LFZO;
 
     /* §6, §7 */
-    mx = mfmc_mf6_mx(c, p, &pt, fy);
+    mx = mfmc_mf6_mx(c, p, &pt, fy, cos_q6);
     my = mfmc_mf6_my(c, p, &pt, fx);
 
     s = p->UNLOADED_RADIUS * (p->SSZ1 + p->SSZ2 * (fy * c->inv_fz0) +

@@ -144,7 +144,8 @@ typedef struct mfmc_mf6_fx0_out {
  * without D), evaluated several at a time (mfmc_mf6_curves_run) because none of a set
  * depends on another's value.  A point has two sets, by slot:
  *   the first (MFMC_MF6_FIRST_*): the sin(PKY4 atan(.)) of Kya (FY0-1) at gamma* and at
- *   gamma* = 0 (for MZC-5), and the sin(RVY5 atan(RVY6 kappa)) of SVyk (FYC-2) -- E = 0;
+ *   gamma* = 0 (for MZC-5), the sin(RVY5 atan(RVY6 kappa)) of SVyk (FYC-2) and the
+ *   cos(QSX5 atan(q6^2)) of Mx (MX-2), which depends on the load only -- E = 0;
  *   the force curves (MFMC_MF6_CURVE_*), whose coefficients need the first: Fx0 (FX0-11),
  *   Fy0 (FY0-13), Fy0 at gamma* = 0 (MZC-5), Gxa and Gxa0 (FXC-6, FXC-7), Gyk and Gyk0
  *   (FYC-8, FYC-9), and the MFcos of the pneumatic trail t (MZC-6) when the whole point
@@ -154,7 +155,7 @@ enum {
     MFMC_MF6_FIRST_KYA,
     MFMC_MF6_FIRST_KYA0,
     MFMC_MF6_FIRST_SVYK,
-    MFMC_MF6_FIRST_UNUSED, /* pads the set to a whole vector */
+    MFMC_MF6_FIRST_MX,
     MFMC_MF6_NFIRST
 };
 enum {
@@ -381,14 +382,16 @@ MFMC_MF6_FN void mfmc_mf6_mz0(const mfmc_mf6_const *c, const mfmc_params *p,
 
 /* §3.1, §3.2 (Fy0 at pt->gs) and §4.1, §4.2: the combined forces Fx = Gxa Fx0 (FXC-8)
  * and Fy = Gyk Fy0 + SVyk (FYC-11), with the stage outputs they come from; with fy0g0 not
- * NULL also Fy0 at gamma* = 0 for MZC-5.  In two halves around the force curves:
+ * NULL also Fy0 at gamma* = 0 for MZC-5, and Mx's first-set curve in cos_q6 (for
+ * mfmc_mf6_mx; its lane is free).  In two halves around the force curves:
  * mfmc_mf6_forces_setup runs the first set and sets up the force curves in k (all but
  * slot MFMC_MF6_CURVE_T, which the caller fills or marks unused), and, once the caller
  * has run k, mfmc_mf6_forces_finish combines them; mfmc_mf6_forces does all three. */
 MFMC_MF6_FN void mfmc_mf6_forces_setup(const mfmc_mf6_const *c, const mfmc_params *p,
                                        const mfmc_mf6_point *pt, mfmc_mf6_fx0_out *fx0,
                                        mfmc_mf6_fy0_out *fy0, mfmc_mf6_fy0_out *fy0g0,
-                                       double *svyk, mfmc_mf6_curves *k);
+                                       double *svyk, mfmc_mf6_curves *k,
+                                       double *cos_q6);
 MFMC_MF6_FN void mfmc_mf6_forces_finish(const mfmc_mf6_point *pt, const mfmc_mf6_curves *k,
                                         mfmc_mf6_fx0_out *fx0, mfmc_mf6_fy0_out *fy0,
                                         mfmc_mf6_fy0_out *fy0g0, double svyk, double *gxa,
@@ -417,8 +420,11 @@ MFMC_MF6_FN double mfmc_mf6_cr_arg(const mfmc_params *p, const mfmc_mf6_point *p
 
 /* MX-1, MX-2 (fy combined) and MY-1 ... MY-7 (fx combined). */
 MFMC_MF6_FN double mfmc_mf6_mx(const mfmc_mf6_const *c, const mfmc_params *p,
-                               const mfmc_mf6_point *pt,
-                   double fy);
+                               const mfmc_mf6_point *pt, double fy, double cos_q6);
+/* MX-2's curve cos(QSX5 atan(q6^2)), q6 = QSX6 Fz/Fz0 (it depends on the load only), in
+ * the given slot of the first set; mfmc_mf6_mx takes its value as cos_q6. */
+MFMC_MF6_FN void mfmc_mf6_mx_setup(const mfmc_mf6_const *c, const mfmc_params *p,
+                                   const mfmc_mf6_point *pt, mfmc_mf6_curves *k, int slot);
 MFMC_MF6_FN double mfmc_mf6_my(const mfmc_mf6_const *c, const mfmc_params *p,
                                const mfmc_mf6_point *pt,
                    double fx);

@@ -7,29 +7,39 @@
 
 #include "internal.h"
 
-MFMC_MF6_FN double mfmc_mf6_mx(const mfmc_mf6_const *c, const mfmc_params *p,
-                               const mfmc_mf6_point *pt,
-                   double fy)
+/* MX-1: the load of Mx, with its low-load reduction (in every mode, Q-13). */
+MFMC_MF6_LOCAL double mx_load(const mfmc_params *p, const mfmc_mf6_point *pt)
 {
-    const double g = pt->gamma, r0 = p->UNLOADED_RADIUS;
-    double fzx = pt->fz, fzr, fyr, q6;
-
-    /* MX-1: low-load reduction, in every mode */
+    double fzx = pt->fz;
     if (fzx < p->FZMIN) {
         double r = fzx / p->FZMIN;
         fzx = fzx * (r * r);
     }
-    fzr = fzx * c->inv_fz0;   /* Fz0 = FNOMIN, not Fz0' */
-    fyr = fy * c->inv_fz0;
-    q6 = p->QSX6 * fzr;
+    return fzx;
+}
+
+MFMC_MF6_FN void mfmc_mf6_mx_setup(const mfmc_mf6_const *c, const mfmc_params *p,
+                                   const mfmc_mf6_point *pt, mfmc_mf6_curves *k, int slot)
+{
+    const double q6 = p->QSX6 * (mx_load(p, pt) * c->inv_fz0);
+    /* MX-2's cos(QSX5 atan(q6^2)): an MFcos with B = 1 (1 x is x, bit for bit) */
+    mfmc_mf6_curve_set(k, slot, 1.0, p->QSX5, 0.0, q6 * q6, 1);
+}
+
+MFMC_MF6_FN double mfmc_mf6_mx(const mfmc_mf6_const *c, const mfmc_params *p,
+                               const mfmc_mf6_point *pt, double fy, double cos_q6)
+{
+    const double g = pt->gamma, r0 = p->UNLOADED_RADIUS;
+    const double fzx = mx_load(p, pt);     /* MX-1 */
+    const double fzr = fzx * c->inv_fz0;   /* Fz0 = FNOMIN, not Fz0' */
+    const double fyr = fy * c->inv_fz0;
     /* MX-2 (TNO equation-manual form, D-11; MX-3 is algebraically the same).  A term whose
      * coefficient is 0 is 0 (finite factors), so its transcendental calls are skipped -- in
      * the scalar path; the vectorised batch forms the zero product instead (the same sum). */
     {
         double t4 = 0.0, t10 = 0.0;
         if (MFMC_MF6_VECTOR || p->QSX4 != 0.0)
-            t4 = p->QSX4 * vm_cos(p->QSX5 * vm_atan(q6 * q6)) *
-                 vm_sin(p->QSX7 * g + p->QSX8 * vm_atan(p->QSX9 * fyr));
+            t4 = p->QSX4 * cos_q6 * vm_sin(p->QSX7 * g + p->QSX8 * vm_atan(p->QSX9 * fyr));
         if (MFMC_MF6_VECTOR || p->QSX10 != 0.0)
             t10 = p->QSX10 * vm_atan(p->QSX11 * fzr) * g;
         return r0 * fzx * p->LMX *

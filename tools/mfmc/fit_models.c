@@ -548,19 +548,28 @@ struct rr_ctx {
     const double *gamma, *fz, *fx;
     size_t n;
     double fz0, lmy;
-    int constant; /* comparison: fr = qsy1 only */
 };
 
-static int res_rr(void *ud, const double *x, double *r)
+/* (6.26-6.27): free rolling, Myc = 0 => Fxw = Mrr / R0 = -lambda_my fr Fzw; x holds
+ * QSY1, QSY5, QSY6 (6.28), or for the comparison QSY1 alone (constant fr, A.22) */
+static int rr_residuals(const struct rr_ctx *c, const double *x, int constant, double *r)
 {
-    const struct rr_ctx *c = ud;
     for (size_t i = 0; i < c->n; i++) {
-        double fr = c->constant ? x[0]
-                                : mfmc_fm_fr(x[0], x[1], x[2], c->fz[i], c->fz0, c->gamma[i]);
-        /* (6.26-6.27): free rolling, Myc = 0 => Fxw = Mrr / R0 = -lambda_my fr Fzw */
+        double fr = constant ? x[0]
+                             : mfmc_fm_fr(x[0], x[1], x[2], c->fz[i], c->fz0, c->gamma[i]);
         r[i] = -c->lmy * fr * c->fz[i] - c->fx[i];
     }
     return 0;
+}
+
+static int res_rr(void *ud, const double *x, double *r)
+{
+    return rr_residuals(ud, x, 0, r);
+}
+
+static int res_rr_constant(void *ud, const double *x, double *r)
+{
+    return rr_residuals(ud, x, 1, r);
 }
 
 int mfmc_fit_rolling_resistance(const double *gamma, const double *fz, const double *fx,
@@ -570,7 +579,7 @@ int mfmc_fit_rolling_resistance(const double *gamma, const double *fz, const dou
     static const char *const keys[] = {"QSY1", "QSY5", "QSY6"};
     static const char *const colnames[] = {"gamma", "Fz", "Fx"};
     const double *cols[3] = {gamma, fz, fx};
-    struct rr_ctx c = {gamma, fz, fx, n, 0.0, 1.0, 0};
+    struct rr_ctx c = {gamma, fz, fx, n, 0.0, 1.0};
     double x[3], lo[3] = {-1.0, -100.0, -100.0}, hi[3] = {1.0, 100.0, 100.0};
     mfmc_lm_problem pr;
     int st;
@@ -606,20 +615,18 @@ int mfmc_fit_rolling_resistance(const double *gamma, const double *fz, const dou
         return st;
     rep->e = e_of(res_rr, &c, x, fx, n);
     {
-        struct rr_ctx c2 = c;
         double x2[1] = {x[0]};
         mfmc_lm_problem p2 = pr;
         mfmc_fit_report alt;
-        c2.constant = 1;
         p2.n = 1;
-        p2.ud = &c2;
+        p2.resid = res_rr_constant;
         report_init(&alt, "constant fr", 1, keys);
         if (run_lm(&alt, &p2, opt, x2) == 0) {
             rep->alt_what = "constant fr (A.22)";
             rep->alt_npar = 1;
             rep->alt_key[0] = "QSY1";
             rep->alt_value[0] = x2[0];
-            rep->e_alt = e_of(res_rr, &c2, x2, fx, n);
+            rep->e_alt = e_of(res_rr_constant, &c, x2, fx, n);
         }
     }
     p->QSY1 = x[0];
