@@ -19,13 +19,6 @@
 #include "result.h"
 #include "stages.h"
 
-static int valid_use_mode(int m)
-{
-    int h = m / 100, t = (m / 10) % 10, u = m % 10;
-    return m >= 111 && m <= 222 && (h == 1 || h == 2) && (t == 1 || t == 2) &&
-           (u == 1 || u == 2);
-}
-
 /* The model a call uses: the option, else the file's MC_MODEL, else the family's default
  * (motorcycle form: improved; MF 5.2/6.x: legacy when the file's USE_MODE hundreds digit
  * is 2, TNO's "smooth road contact, circular cross section, motorcycles", else standard). */
@@ -39,7 +32,7 @@ int mfmc_eval_resolve(mfmc_tyre *t, const mfmc_options *opt, mfmc_setup *s)
         return mfmc_fail(t, MFMC_EINVAL, "options.model %d is not an mfmc_model", model);
     if (use_mode == 0)
         use_mode = 111;
-    if (!valid_use_mode(use_mode))
+    if (!mfmc_mf6_use_mode_valid(use_mode))
         return mfmc_fail(t, MFMC_EINVAL,
                          "options.use_mode %d: expected three digits, each 1 or 2 "
                          "(111 ... 222)", use_mode);

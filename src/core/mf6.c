@@ -293,10 +293,15 @@ MFMC_MF6_LOCAL double finite_or_zero(double x, int *bad)
 #define MF6_COLUMN(field, x) (out->field = (x), nonfinite += out->field - out->field)
 #endif
 
-MFMC_MF6_FN void mfmc_mf6_forces_setup(const mfmc_mf6_const *c, const mfmc_params *p,
-                                       const mfmc_mf6_point *pt, mfmc_mf6_fx0_out *fx0,
-                                       mfmc_mf6_fy0_out *fy0, mfmc_mf6_fy0_out *fy0g0,
-                                       double *svyk, mfmc_mf6_curves *k, double *cos_q6)
+/* (inlined with all its calls, as the curve loop it holds needs) */
+MFMC_MF6_FN MFMC_MF6_INLINE_ALL void mfmc_mf6_forces_setup(const mfmc_mf6_const *c,
+                                                           const mfmc_params *p,
+                                                           const mfmc_mf6_point *pt,
+                                                           mfmc_mf6_fx0_out *fx0,
+                                                           mfmc_mf6_fy0_out *fy0,
+                                                           mfmc_mf6_fy0_out *fy0g0,
+                                                           double *svyk, mfmc_mf6_curves *k,
+                                                           double *cos_q6)
 {
     mfmc_mf6_curves first;
 
@@ -532,8 +537,7 @@ MFMC_MF6_FN int mfmc_mf6_check(int family, const mfmc_mf_input *in)
     if (family != MFMC_FAMILY_MF52 && family != MFMC_FAMILY_MF61 &&
         family != MFMC_FAMILY_MF62)
         return MFMC_EINVAL;
-    if (um / 100 < 1 || um / 100 > 2 || (um / 10) % 10 < 1 || (um / 10) % 10 > 2 ||
-        um % 10 < 1 || um % 10 > 2 || um > 222)
+    if (!mfmc_mf6_use_mode_valid(um))
         return MFMC_EINVAL;
     if (!isfinite(in->fz) || !isfinite(in->kappa) || !isfinite(in->alpha) ||
         !isfinite(in->gamma) || !isfinite(in->vx) || !isfinite(in->phit) ||

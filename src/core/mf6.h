@@ -58,6 +58,17 @@
 #define MFMC_MF6_INLINE_ALL
 #endif
 
+/* UM-1: a use mode is three digits, each 1 or 2 (111 ... 222). */
+static inline int mfmc_mf6_use_mode_valid(int um)
+{
+    switch (um) {
+    case 111: case 112: case 121: case 122: case 211: case 212: case 221: case 222:
+        return 1;
+    default:
+        return 0;
+    }
+}
+
 /* sgn, and sgn+ (sgn+(0) = +1) of mf6-equations.md §0 */
 static inline double mfmc_mf6_sgn(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
 static inline double mfmc_mf6_sgnp(double x) { return x < 0.0 ? -1.0 : 1.0; }

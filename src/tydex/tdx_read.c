@@ -157,7 +157,7 @@ static int split_columns(struct reader *r, const char *s, size_t n, struct colum
 
 static int parse_entry(struct reader *r, int block, const char *s, size_t n)
 {
-    struct columns c;
+    struct columns c = {0}; /* (set by split_columns; zeroed for the compiler's flow analysis) */
     int st = split_columns(r, s, n, &c, block == MFMC_TDX_HEADER ? "header" : "constant");
     if (st)
         return st;
@@ -220,7 +220,7 @@ static const char *dim_name(int dim)
 
 static int parse_channel(struct reader *r, const char *s, size_t n)
 {
-    struct columns c;
+    struct columns c = {0}; /* (set by split_columns; zeroed for the compiler's flow analysis) */
     int st = split_columns(r, s, n, &c, "channel");
     if (st)
         return st;
