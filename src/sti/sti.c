@@ -225,8 +225,8 @@ static int decode_switch(int iswtch, const mfmc_params *p, int *model, int *tran
         return 0;
     }
     if (mode < 0 || mode > 99999) {
-        snprintf(why, n, "ISWTCH %ld is not a use mode (0 or the digits MHTU, see src/sti/README.md)",
-                 mode);
+        snprintf(why, n, "ISWTCH %ld is not a use mode (0 or the digits MHTU, see "
+                 "src/sti/README.md)", mode);
         return 0;
     }
     *transient = (mode / 10) % 10 != 0;
@@ -735,8 +735,9 @@ static void fill_varinf(const sti_eval *e, double *v, int nvars)
     c[MFMC_STI_V_PRESSURE] = r->pressure;
     /* a library output is never NaN or Inf; keep that promise for the shim's own ones
      * (x - x is 0 exactly for a finite x: a branch-free select over all channels) */
-    for (int i = 0; i < MFMC_STI_NVARS; i++)
-        c[i] = c[i] - c[i] == 0.0 ? c[i] : 0.0;
+    if (!mfmc_sti_all_finite(c, MFMC_STI_NVARS))
+        for (int i = 0; i < MFMC_STI_NVARS; i++)
+            c[i] = c[i] - c[i] == 0.0 ? c[i] : 0.0;
     memcpy(v, c, (size_t)n * sizeof *v);
     for (int i = n; i < nvars; i++)
         v[i] = 0.0;

@@ -4,15 +4,21 @@
 #ifndef MFMC_STI_FINITE_H
 #define MFMC_STI_FINITE_H
 
-/* Whether p[0 .. n-1] are all finite.  x * 0 is +-0 for a finite x and NaN for NaN or
- * +-Inf, so the sum of the products is 0 exactly when every value is finite: one branch
- * instead of one per value. */
+#include <stdint.h>
+#include <string.h>
+
+/* Whether p[0 .. n-1] are all finite: adding 1 to the biased exponent carries into the
+ * sign bit only for the all-ones exponent of Inf and NaN, so one OR over the sums, in
+ * integers (a loop the compiler vectorises), and one branch instead of one per value. */
 static inline int mfmc_sti_all_finite(const double *p, int n)
 {
-    double z = 0.0;
-    for (int i = 0; i < n; i++)
-        z += p[i] * 0.0;
-    return z == 0.0;
+    uint64_t carry = 0;
+    for (int i = 0; i < n; i++) {
+        uint64_t u;
+        memcpy(&u, p + i, sizeof u);
+        carry |= (u & 0x7ff0000000000000u) + 0x0010000000000000u;
+    }
+    return !(carry >> 63);
 }
 
 #endif /* MFMC_STI_FINITE_H */

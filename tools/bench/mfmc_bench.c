@@ -13,7 +13,8 @@
  *              [--callgrind-workload N]
  *
  * --callgrind-workload N runs exactly N scalar MF 6.1 combined-slip evaluations and
- * nothing else, for instruction counting with valgrind --tool=callgrind (tests/hardening/README.md).
+ * nothing else, for instruction counting with valgrind --tool=callgrind
+ * (tests/hardening/README.md).
  *
  * The property files are the example MF 5.2/6.1/6.2 files of tests/data/tir and the
  * shipped motorcycle front tyre data/front_120_70_ZR17.tir (skipped when absent).
@@ -142,6 +143,7 @@ typedef struct workload {
     int kind;
     mfmc_options opt;
     double gamma_max;    /* rad, range of the camber of the points */
+    int iswtch;          /* K_STI: TYR501's ISWTCH (0: the file's USE_MODE) */
 } workload;
 
 /* What one thread needs to run a workload over the points once. */
@@ -185,7 +187,8 @@ static char *read_file(const char *path, size_t *len)
 static void sti_call(job *j, int jobflg, size_t i, double *forces, double *torque, int *ierr)
 {
     const points *p = j->pts;
-    int ndev = 6, iswtch = 0, idtyre = 1, nchtds = (int)strlen(j->w->path), nchrds = 4;
+    int ndev = 6, iswtch = j->w->iswtch, idtyre = 1, nchtds = (int)strlen(j->w->path);
+    int nchrds = 4;
     int idroad = 0, nropar = 0;
     double time = 0.0, angtwc = 0.0, omegar = 0.0, ropar[1] = {0.0};
     double dis[3] = {0.0, 0.0, 0.3}, tramat[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
@@ -602,23 +605,28 @@ int main(int argc, char **argv)
             int base;
             int all_cores;
         } list[] = {
-            {{"MF 6.1 steady, scalar (standard, 111)", mf61, K_STEADY, std111, 5 * DEG}, -1, 1},
-            {{"MF 6.1 steady, batch  (standard, 111)", mf61, K_STEADY_BATCH, std111, 5 * DEG}, 0, 1},
-            {{"MF 6.1 wheel,  scalar (standard, 111)", mf61, K_WHEEL, std111, 5 * DEG}, -1, 0},
-            {{"MF 6.1 wheel,  batch  (standard, 111)", mf61, K_WHEEL_BATCH, std111, 5 * DEG}, 2, 0},
-            {{"MF 6.1 steady, scalar (legacy, 111)", mf61, K_STEADY, leg111, 5 * DEG}, -1, 0},
-            {{"MF 6.1 wheel,  scalar (legacy, 111)", mf61, K_WHEEL, leg111, 5 * DEG}, -1, 0},
-            {{"MF 5.2 steady, scalar (standard, 111)", mf52, K_STEADY, std111, 5 * DEG}, -1, 0},
-            {{"MF 6.2 steady, scalar (standard, 111)", mf62, K_STEADY, std111, 5 * DEG}, -1, 0},
-            {{"MC 97 steady, scalar (legacy)", front, K_STEADY, legacy, 50 * DEG}, -1, 0},
-            {{"MC 97 steady, scalar (improved)", front, K_STEADY, improved, 50 * DEG}, -1, 1},
-            {{"MC 97 steady, batch  (improved)", front, K_STEADY_BATCH, improved, 50 * DEG}, 9, 0},
-            {{"MC 97 wheel,  scalar (legacy)", front, K_WHEEL, legacy, 50 * DEG}, -1, 0},
-            {{"MC 97 wheel,  scalar (improved)", front, K_WHEEL, improved, 50 * DEG}, -1, 0},
-            {{"STI TYR501 call, MF 6.1 (file's mode)", mf61, K_STI, none, 5 * DEG}, -1, 1},
-            {{"STI TYR501 call, MC 97 (file's mode)", front, K_STI, none, 50 * DEG}, -1, 0},
-            {{".tir load (read + parse + create), MF 6.1", mf61, K_TIR_LOAD, none, 0}, -1, 0},
-            {{".tir parse from memory, MF 6.1", mf61, K_TIR_PARSE, none, 0}, -1, 0},
+            {{"MF 6.1 steady, scalar (standard, 111)", mf61, K_STEADY, std111, 5 * DEG, 0}, -1, 1},
+            {{"MF 6.1 steady, batch  (standard, 111)", mf61, K_STEADY_BATCH, std111, 5 * DEG, 0},
+             0, 1},
+            {{"MF 6.1 wheel,  scalar (standard, 111)", mf61, K_WHEEL, std111, 5 * DEG, 0}, -1, 0},
+            {{"MF 6.1 wheel,  batch  (standard, 111)", mf61, K_WHEEL_BATCH, std111, 5 * DEG, 0},
+             2, 0},
+            {{"MF 6.1 steady, scalar (legacy, 111)", mf61, K_STEADY, leg111, 5 * DEG, 0}, -1, 0},
+            {{"MF 6.1 wheel,  scalar (legacy, 111)", mf61, K_WHEEL, leg111, 5 * DEG, 0}, -1, 0},
+            {{"MF 5.2 steady, scalar (standard, 111)", mf52, K_STEADY, std111, 5 * DEG, 0}, -1, 0},
+            {{"MF 6.2 steady, scalar (standard, 111)", mf62, K_STEADY, std111, 5 * DEG, 0}, -1, 0},
+            {{"MC 97 steady, scalar (legacy)", front, K_STEADY, legacy, 50 * DEG, 0}, -1, 0},
+            {{"MC 97 steady, scalar (improved)", front, K_STEADY, improved, 50 * DEG, 0}, -1, 1},
+            {{"MC 97 steady, batch  (improved)", front, K_STEADY_BATCH, improved, 50 * DEG, 0},
+             9, 0},
+            {{"MC 97 wheel,  scalar (legacy)", front, K_WHEEL, legacy, 50 * DEG, 0}, -1, 0},
+            {{"MC 97 wheel,  scalar (improved)", front, K_WHEEL, improved, 50 * DEG, 0}, -1, 0},
+            {{"STI TYR501 call, MF 6.1 (file's mode)", mf61, K_STI, none, 5 * DEG, 0}, -1, 1},
+            {{"STI TYR501 call, MF 6.1 (steady, ISWTCH 1)", mf61, K_STI, none, 5 * DEG, 1}, -1,
+             0},
+            {{"STI TYR501 call, MC 97 (file's mode)", front, K_STI, none, 50 * DEG, 0}, -1, 0},
+            {{".tir load (read + parse + create), MF 6.1", mf61, K_TIR_LOAD, none, 0, 0}, -1, 0},
+            {{".tir parse from memory, MF 6.1", mf61, K_TIR_PARSE, none, 0, 0}, -1, 0},
         };
         size_t nl = sizeof list / sizeof list[0];
         double single[sizeof list / sizeof list[0]];
