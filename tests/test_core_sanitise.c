@@ -190,14 +190,10 @@ static void test_overflow_point(void **state)
     const tyre_pair *pair = *state;
     for (size_t k = 0; k < sizeof overflow_rows / sizeof overflow_rows[0]; k++) {
         const overflow_row *row = &overflow_rows[k];
-        mfmc_mf_input in = {0};
+        const mfmc_mf_input in = {.fz = row->fz, .kappa = row->kappa, .alpha = row->alpha,
+                                  .gamma = row->gamma, .vx = row->vx,
+                                  .use_mode = row->use_mode};
         mfmc_result plain, huge;
-        in.fz = row->fz;
-        in.kappa = row->kappa;
-        in.alpha = row->alpha;
-        in.gamma = row->gamma;
-        in.vx = row->vx;
-        in.use_mode = row->use_mode;
 
         /* the Magic Formula entry, baseline build */
         MFMC_CHECK_STATUS(row->id, mfmc_mf6_eval(&pair->plain->mf6, &pair->plain->p,
@@ -219,17 +215,14 @@ static void test_overflow_point(void **state)
         /* the public call and the batch (the standard model: W-axis columns of mf6.c) */
         {
             mfmc_options opt = {MFMC_MODEL_STANDARD, row->use_mode, 0};
-            mfmc_steady_input si = {0};
+            const mfmc_steady_input si = {.fz = row->fz, .kappa = row->kappa,
+                                          .alpha = row->alpha, .gamma = row->gamma,
+                                          .vx = row->vx};
             mfmc_steady_batch b = {0};
             mfmc_batch_out o;
             double col[MFMC_FIELD_COUNT];
             int status = -1;
             mfmc_result fromb;
-            si.fz = row->fz;
-            si.kappa = row->kappa;
-            si.alpha = row->alpha;
-            si.gamma = row->gamma;
-            si.vx = row->vx;
             MFMC_CHECK_STATUS(row->id, mfmc_eval_steady(pair->plain, &opt, &si, &plain),
                               MFMC_OK);
             MFMC_CHECK_STATUS(row->id, mfmc_eval_steady(pair->huge, &opt, &si, &huge),
