@@ -18,9 +18,9 @@
 /* (6.6-6.8): the lowest point of the ellipse for camber gamma.  Written with
  * N = sqrt(a^2 sin^2 + b^2 cos^2), equal to the thesis's tan form for |gamma| < pi/2 and
  * free of its singularity at 90 degrees. */
-static void ellipse_lowest_point(double a, double b, double gamma, double *ua, double *va)
+static void ellipse_lowest_point(double a, double b, double s, double c, double *ua,
+                                 double *va)
 {
-    double s = sin(gamma), c = cos(gamma);
     double n = sqrt(a * a * s * s + b * b * c * c);
     *ua = -a * a * s / n;
     *va = -b * b * c / n;
@@ -30,8 +30,10 @@ double mfmc_contact_free_height(const mfmc_geometry *g, int improved, double gam
                                 mfmc_contact *c)
 {
     double s = sin(gamma), co = cos(gamma);
+    c->sin_gamma = s;
+    c->cos_gamma = co;
     if (improved) {
-        ellipse_lowest_point(g->a, g->b, gamma, &c->ua, &c->va);
+        ellipse_lowest_point(g->a, g->b, s, co, &c->ua, &c->va);
         c->reo = g->r0 - g->b - c->va; /* (6.14) */
         /* (6.9) with rho' = 0 */
         return -c->ua * s + (g->r0 - g->b - c->va) * co;
@@ -43,11 +45,11 @@ double mfmc_contact_free_height(const mfmc_geometry *g, int improved, double gam
     return g->rt + (g->r0 - g->rt) * co; /* (4.1) with rho' = 0 */
 }
 
-/* Fill the fields that depend on h once ua, va are known. */
-static void finish(const mfmc_geometry *g, int improved, double gamma, double h,
-                   mfmc_contact *c)
+/* Fill the fields that depend on h once ua, va (and the camber's sine and cosine) are
+ * known. */
+static void finish(const mfmc_geometry *g, int improved, double h, mfmc_contact *c)
 {
-    double s = sin(gamma), co = cos(gamma);
+    const double s = c->sin_gamma, co = c->cos_gamma;
     double centre = improved ? g->r0 - g->b : g->r0 - g->rt; /* O to contour centre */
     /* lateral position of A and of C (C = O - Rl zc at road level) relative to O */
     double ya_abs = centre * s + c->ua * co - c->va * s;
@@ -62,7 +64,7 @@ void mfmc_contact_from_height(const mfmc_geometry *g, int improved, double gamma
     double h0 = mfmc_contact_free_height(g, improved, gamma, c);
     c->rho_free = h0 - h;                           /* (4.1), (6.9) */
     c->rho = c->rho_free > 0.0 ? c->rho_free : 0.0; /* (4.2) */
-    finish(g, improved, gamma, h, c);
+    finish(g, improved, h, c);
 }
 
 void mfmc_contact_from_deflection(const mfmc_geometry *g, int improved, double gamma,
@@ -71,5 +73,5 @@ void mfmc_contact_from_deflection(const mfmc_geometry *g, int improved, double g
     double h0 = mfmc_contact_free_height(g, improved, gamma, c);
     c->rho_free = rho;
     c->rho = rho > 0.0 ? rho : 0.0;
-    finish(g, improved, gamma, h0 - c->rho, c);
+    finish(g, improved, h0 - c->rho, c);
 }

@@ -15,7 +15,6 @@
 #include <math.h>
 #include <string.h>
 
-#include "mfmc/axes.h"
 #include "result.h"
 #include "stages.h"
 
@@ -56,11 +55,12 @@ int mfmc_eval_resolve(mfmc_tyre *t, const mfmc_options *opt, mfmc_setup *s)
     return MFMC_OK;
 }
 
-/* Fill the C-axis wrench of a result from its W-axis one with transfer radius r; a
- * non-finite W value gives non-finite C values, which finish() replaces (with a warning). */
-static void transfer_to_c(mfmc_result *r, double gamma, double radius)
+/* Fill the C-axis wrench of a result from its W-axis one with transfer radius r, at the
+ * camber of the contact c; a non-finite W value gives non-finite C values, which finish()
+ * replaces (with a warning). */
+static void transfer_to_c(mfmc_result *r, const mfmc_contact *c, double radius)
 {
-    mfmc_result_w_to_c(r, sin(gamma), cos(gamma), radius);
+    mfmc_result_w_to_c(r, c->sin_gamma, c->cos_gamma, radius);
 }
 
 /* The MF 5.2/6.x input of one point. */
@@ -177,7 +177,7 @@ static int thesis_point(mfmc_tyre *t, const mfmc_setup *s, double fz, double kap
         r->flags |= MFMC_FLAG_LIFTOFF;
         r->pressure = pressure != 0.0 ? pressure : t->p.INFLPRES;
         r->sigmax = t->family == MFMC_FAMILY_MC ? t->p.MC_SIGMA_KAPPA : 0.0;
-        transfer_to_c(r, gamma, improved ? t->g.r0 : c->rl);
+        transfer_to_c(r, c, improved ? t->g.r0 : c->rl);
         return MFMC_OK;
     }
     st = magic_formula(t, s, fz, kappa, alpha, gamma, vx, phit, pressure, omega, has_omega,
@@ -197,7 +197,8 @@ static int thesis_point(mfmc_tyre *t, const mfmc_setup *s, double fz, double kap
         }
         r->myt = mrr;
         r->mzt = mz_mf;
-        mfmc_axes_t_to_w_moments(r->myt, r->mzt, gamma, &r->my, &r->mz); /* (6.22-6.23) */
+        mfmc_rotate_t_to_w(r->myt, r->mzt, c->sin_gamma, c->cos_gamma, &r->my,
+                           &r->mz);                                      /* (6.22-6.23) */
         radius = t->g.r0;                                                /* (6.24) */
     } else {
         if (t->family == MFMC_FAMILY_MC) {
@@ -207,11 +208,12 @@ static int thesis_point(mfmc_tyre *t, const mfmc_setup *s, double fz, double kap
             fr = c->rl > 0.0 ? -my_mf / (fz * c->rl) : 0.0;
         }
         r->mz = mz_mf;
-        mfmc_axes_w_to_t_moments(r->my, r->mz, gamma, &r->myt, &r->mzt);
+        /* the inverse rotation of (6.22-6.23), as mfmc_axes_w_to_t_moments */
+        mfmc_rotate_t_to_w(r->my, r->mz, -c->sin_gamma, c->cos_gamma, &r->myt, &r->mzt);
         radius = c->rl; /* legacy transfer with the loaded radius */
     }
     r->fr = fr;
-    transfer_to_c(r, gamma, radius);
+    transfer_to_c(r, c, radius);
     return st;
 }
 

@@ -39,6 +39,7 @@ typedef struct mfmc_contact {
     double reo;      /* undeformed rolling radius of the cambered contour (6.14) [m] */
     double rl;       /* |OC| = h / cos(gamma) [m] */
     double h;        /* wheel-centre height [m] */
+    double sin_gamma, cos_gamma; /* of the camber it was formed for, for the later stages */
 } mfmc_contact;
 
 /* Height of the lowest point of the undeformed contour below the wheel centre: h at which
