@@ -299,7 +299,8 @@ int mfmc_eval_steady(mfmc_tyre *t, const mfmc_options *opt, const mfmc_steady_in
         memset(&r, 0, sizeof r);
         mfmc_contact_from_deflection(&t->g, improved, gamma, rho, &c);
         mfmc_vertical_elastic(&t->g, improved, gamma, rho, &cz);
-        re = mfmc_rolling_radius(&t->g, &t->p, improved, gamma, rho, c.reo);
+        re = mfmc_rolling_radius_at(&t->g, improved, c.cos_gamma, c.reo,
+                                    mfmc_rolling_radius_drop(&t->g, &t->p, rho));
         st = thesis_point(t, &s, fz, in->kappa, alpha, gamma, in->vx, phit, in->pressure,
                           in->omega, in->has_omega, &c, cz, re, &r);
     }
@@ -350,7 +351,7 @@ int mfmc_eval_wheel(mfmc_tyre *t, const mfmc_options *opt, const mfmc_wheel_inpu
     mfmc_contact c;
     mfmc_slip sl;
     const mfmc_geometry *g;
-    double gamma, vy, phit, fz, cz, re, vlow;
+    double gamma, vy, phit, fz, cz, re, vlow, drop;
     int improved, st;
 
     if (!t)
@@ -372,6 +373,7 @@ int mfmc_eval_wheel(mfmc_tyre *t, const mfmc_options *opt, const mfmc_wheel_inpu
     g = s.model == MFMC_MODEL_STANDARD ? &t->g_std : &t->g;
     mfmc_contact_from_height(g, s.model == MFMC_MODEL_IMPROVED, gamma, in->h, &c);
     fz = mfmc_vertical_load(g, improved, gamma, c.rho, -in->dhdt, &cz); /* drho/dt = -dh/dt */
+    drop = mfmc_rolling_radius_drop(g, &t->p, c.rho); /* (4.9, 6.17): both radii below */
     if (improved && fz > 0.0 &&
         (t->p.Q_V2 != 0.0 || t->p.Q_FCX != 0.0 || t->p.Q_FCY != 0.0)) {
         /* (6.10): the MF-Swift factors; Fx and Fy come from one pass at the load
@@ -381,7 +383,7 @@ int mfmc_eval_wheel(mfmc_tyre *t, const mfmc_options *opt, const mfmc_wheel_inpu
             /* only the forces: FXC-8 / FYC-11 (mfmc_mf6_eval_forces) or the motorcycle
              * form's Gxa Fx0, Gyk Fy0 (mfmc_mc_forces_only), as the full pass gives them */
             mfmc_slip s0;
-            double re0 = mfmc_rolling_radius(g, &t->p, improved, gamma, c.rho, c.reo);
+            double re0 = mfmc_rolling_radius_at(g, improved, c.cos_gamma, c.reo, drop);
             mfmc_slip_steady(in->vx, vy, in->omega, re0, vlow, &s0);
             if (t->family == MFMC_FAMILY_MC) {
                 mfmc_mc_forces_only(&t->mc, fz, s0.kappa, s0.alpha, gamma, &fx, &fyv);
@@ -404,7 +406,7 @@ int mfmc_eval_wheel(mfmc_tyre *t, const mfmc_options *opt, const mfmc_wheel_inpu
             cz *= f;
         }
     }
-    re = mfmc_rolling_radius(g, &t->p, s.model == MFMC_MODEL_IMPROVED, gamma, c.rho, c.reo);
+    re = mfmc_rolling_radius_at(g, s.model == MFMC_MODEL_IMPROVED, c.cos_gamma, c.reo, drop);
     if (in->transient) {
         double sk, sa;
         relaxation_lengths(t, &s, fz, gamma, in->vx, in->pressure, &sk, &sa);

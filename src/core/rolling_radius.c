@@ -5,12 +5,23 @@
 
 #include "stages.h"
 
+double mfmc_rolling_radius_drop(const mfmc_geometry *g, const mfmc_params *p, double rho)
+{
+    double rhod = rho / g->rho_fz0; /* (4.9), (6.17), rhoFz0 = Fz0/Cz (4.8, 6.16) */
+    return g->rho_fz0 * (p->DREFF * atan(p->BREFF * rhod) + p->FREFF * rhod);
+}
+
+double mfmc_rolling_radius_at(const mfmc_geometry *g, int improved, double cos_gamma,
+                              double reo, double drop)
+{
+    if (!improved)
+        return g->r0 - drop;        /* (4.7) */
+    return reo - drop * cos_gamma;  /* (6.15), Reo from (6.14) */
+}
+
 double mfmc_rolling_radius(const mfmc_geometry *g, const mfmc_params *p, int improved,
                            double gamma, double rho, double reo)
 {
-    double rhod = rho / g->rho_fz0; /* (4.9), (6.17), rhoFz0 = Fz0/Cz (4.8, 6.16) */
-    double drop = g->rho_fz0 * (p->DREFF * atan(p->BREFF * rhod) + p->FREFF * rhod);
-    if (!improved)
-        return g->r0 - drop;        /* (4.7) */
-    return reo - drop * cos(gamma); /* (6.15), Reo from (6.14) */
+    return mfmc_rolling_radius_at(g, improved, improved ? cos(gamma) : 1.0, reo,
+                                  mfmc_rolling_radius_drop(g, p, rho));
 }

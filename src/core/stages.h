@@ -78,6 +78,12 @@ double mfmc_vertical_swift_factor(const mfmc_params *p, double omega, double fx,
  * Reo - rhoFz0 (D atan(B rhod) + F rhod) cos(gamma). */
 double mfmc_rolling_radius(const mfmc_geometry *g, const mfmc_params *p, int improved,
                            double gamma, double rho, double reo);
+/* The same in two parts, for a caller that needs both radii of one deflection (the wheel
+ * level: the MF-Swift pass and the point) or has cos(gamma) already (mfmc_contact): the
+ * drop rhoFz0 (D atan(B rhod) + F rhod) (4.8-4.9, 6.16-6.17), then Re from it. */
+double mfmc_rolling_radius_drop(const mfmc_geometry *g, const mfmc_params *p, double rho);
+double mfmc_rolling_radius_at(const mfmc_geometry *g, int improved, double cos_gamma,
+                              double reo, double drop);
 
 /* ---- slip.c: slip quantities -------------------------------------------------------------- */
 
