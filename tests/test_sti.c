@@ -258,6 +258,53 @@ static void test_kinematics(void **state)
     }
 }
 
+/* sti 1.13: a NaN, +Inf or -Inf in any one element of any input of the kinematics is
+ * MFMC_EDOMAIN and leaves *k untouched, for a pose that is fine otherwise (cambered,
+ * moving, spinning, on a tilted road). */
+static void test_kinematics_nonfinite(void **state)
+{
+    const double bad[3] = {(double)NAN, (double)INFINITY, -(double)INFINITY};
+    const double cg = cos(0.3), sg = sin(0.3);
+    (void)state;
+    for (int arg = 0; arg < 7; arg++) {
+        static const int len[7] = {3, 9, 3, 3, 1, 3, 3};
+        static const char *const name[7] = {"DIS", "TRAMAT", "VEL", "OMEGA", "OMEGAR",
+                                            "road point", "road normal"};
+        for (int e = 0; e < len[arg]; e++)
+            for (int b = 0; b < 3; b++) {
+                double dis[3] = {1.0, 2.0, 0.29}, vel[3] = {20.0, 0.5, -0.1};
+                double tramat[9] = {1, 0, 0, 0, cg, -sg, 0, sg, cg};
+                double omega[3] = {0.1, 60.0, 0.2}, omegar = 3.0;
+                double point[3] = {1.0, 2.0, 0.01}, normal[3] = {0.05, -0.02, 1.0};
+                double *const where[7] = {dis, tramat, vel, omega, &omegar, point, normal};
+                mfmc_sti_kinematics k, before;
+                char id[96];
+                int st;
+                memset(&k, 0x5a, sizeof k);
+                before = k;
+                where[arg][e] = bad[b];
+                snprintf(id, sizeof id, "sti 1.13 %s(%d) = %g", name[arg], e + 1, bad[b]);
+                st = mfmc_sti_kinematics_compute(dis, tramat, vel, omega, omegar, point, normal,
+                                                 &k);
+                MFMC_CHECK_STATUS(id, st, MFMC_EDOMAIN);
+                if (memcmp(&k, &before, sizeof k) != 0)
+                    fail_msg("%s: the output was written", id);
+            }
+    }
+    {
+        /* the same pose with every input finite is fine (the rows above test something) */
+        double dis[3] = {1.0, 2.0, 0.29}, vel[3] = {20.0, 0.5, -0.1};
+        double tramat[9] = {1, 0, 0, 0, cg, -sg, 0, sg, cg};
+        double omega[3] = {0.1, 60.0, 0.2};
+        double point[3] = {1.0, 2.0, 0.01}, normal[3] = {0.05, -0.02, 1.0};
+        mfmc_sti_kinematics k;
+        MFMC_CHECK_STATUS("sti 1.13 all finite",
+                          mfmc_sti_kinematics_compute(dis, tramat, vel, omega, 3.0, point,
+                                                      normal, &k),
+                          MFMC_OK);
+    }
+}
+
 /* ---- sti 2.x: STI = C API ----------------------------------------------------------------- */
 
 typedef struct api_row {
@@ -970,7 +1017,8 @@ static void test_threads(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_kinematics),     cmocka_unit_test(test_api_equal),
+        cmocka_unit_test(test_kinematics),     cmocka_unit_test(test_kinematics_nonfinite),
+        cmocka_unit_test(test_api_equal),
         cmocka_unit_test(test_job_sequence),
         cmocka_unit_test(test_transient_step), cmocka_unit_test(test_reset_steady),
         cmocka_unit_test(test_road_invariance), cmocka_unit_test(test_misuse),

@@ -49,10 +49,9 @@ int mfmc_sti_kinematics_compute(const double *dis, const double *tramat, const d
 
     if (!dis || !tramat || !vel || !omega || !road_point || !road_normal || !k)
         return MFMC_EINVAL;
-    if (!mfmc_sti_all_finite(dis, 3) || !mfmc_sti_all_finite(tramat, 9) ||
-        !mfmc_sti_all_finite(vel, 3) || !mfmc_sti_all_finite(omega, 3) || !isfinite(omegar) ||
-        !mfmc_sti_all_finite(road_point, 3) || !mfmc_sti_all_finite(road_normal, 3))
-        return MFMC_EDOMAIN;
+    /* A NaN or Inf input is not tested element by element here: it fails the rotation or
+     * the normal test below, or reaches the outputs that are tested at the end (x * 0 is
+     * NaN for Inf and NaN); test_sti's "sti 1.13" rows cover every element. */
     /* TRAMAT must be a proper rotation: orthonormal columns, det = +1. */
     for (int i = 0; i < 3; i++)
         for (int j = i; j < 3; j++) { /* the Gram matrix is symmetric, bit for bit */
