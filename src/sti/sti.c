@@ -734,7 +734,7 @@ static void fill_varinf(const sti_eval *e, double *v, int nvars)
     c[MFMC_STI_V_FLAGS] = r->flags;
     c[MFMC_STI_V_PRESSURE] = r->pressure;
     /* a library output is never NaN or Inf; keep that promise for the shim's own ones
-     * (x - x is 0 exactly for a finite x: a branch-free select over all channels) */
+     * (one test of all channels; the replacement only when it finds one) */
     if (!mfmc_sti_all_finite(c, MFMC_STI_NVARS))
         for (int i = 0; i < MFMC_STI_NVARS; i++)
             c[i] = c[i] - c[i] == 0.0 ? c[i] : 0.0;
