@@ -18,10 +18,3 @@ double mfmc_rolling_radius_at(const mfmc_geometry *g, int improved, double cos_g
         return g->r0 - drop;        /* (4.7) */
     return reo - drop * cos_gamma;  /* (6.15), Reo from (6.14) */
 }
-
-double mfmc_rolling_radius(const mfmc_geometry *g, const mfmc_params *p, int improved,
-                           double gamma, double rho, double reo)
-{
-    return mfmc_rolling_radius_at(g, improved, improved ? cos(gamma) : 1.0, reo,
-                                  mfmc_rolling_radius_drop(g, p, rho));
-}

@@ -39,7 +39,6 @@ static void rotate(const double *t, const double *w, double *v)
         v[i] = t[i] * w[0] + t[i + 3] * w[1] + t[i + 6] * w[2];
 }
 
-
 int mfmc_sti_kinematics_compute(const double *dis, const double *tramat, const double *vel,
                                 const double *omega, double omegar, const double *road_point,
                                 const double *road_normal, mfmc_sti_kinematics *k)
