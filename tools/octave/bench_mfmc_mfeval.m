@@ -19,7 +19,8 @@ function bench_mfmc_mfeval(srcdir, n, repeat)
        0.1 * rand(n, 1) - 0.05, zeros(n, 1), 16.7 * ones(n, 1)];
   warning('off', 'mfmc:mfeval:rowWarning');
   mfmc_mfeval(tir, X(1:10, :), 111); % the tyre read once, as a session would
-  printf('%d rows per call, best of %d (MF 6.1, useMode 111, 30 columns), wall time\n', n, repeat);
+  inner = max(1, round(2e6 / n)); % calls per measurement (10^5 rows: 20 calls)
+  printf('%d rows per call, best of %d runs of %d calls (MF 6.1, useMode 111, 30 columns)\n', n, repeat, inner);
   if exist('/proc/loadavg', 'file')
     printf('load average before: %s', fileread('/proc/loadavg')); % a shared machine's share
   end
@@ -28,12 +29,16 @@ function bench_mfmc_mfeval(srcdir, n, repeat)
   for threads = [1 0]
     t = inf;
     c = inf;
+    % each measurement is `inner` calls, about 0.2 s: cputime's resolution is coarse
+    % against one call of about 20 ms (the rates are per call all the same)
     for k = 1:repeat
       c0 = cputime();
       t0 = tic();
-      mfmc_mfeval(tir, X, 111, struct('threads', threads));
-      t = min(t, toc(t0));
-      c = min(c, cputime() - c0);
+      for j = 1:inner
+        mfmc_mfeval(tir, X, 111, struct('threads', threads));
+      end
+      t = min(t, toc(t0) / inner);
+      c = min(c, (cputime() - c0) / inner);
     end
     if threads == 1
       what = '1 thread ';

@@ -380,6 +380,37 @@ static int eval_threads(mfmc_tyre *t, const mfmc_options *opt, size_t n,
     return st;
 }
 
+/* ---- the output ------------------------------------------------------------------------- */
+
+/*
+ * The n x ncol output matrix, its elements to be written by the batch.  Octave (7.3) copies
+ * a matrix the MEX function made with mxCreate* into an array of its own when the function
+ * returns: it allocates that array zero-filled and copies every element, about 14 % of a
+ * 10^5-row call (perf: the fill 8.5 %, the copy 5.7 %, plus the first touch of both).  An
+ * array Octave made itself, here zeros(n, ncol) through mexCallMATLAB, is handed back as it
+ * is, so the only pass over it besides the batch's is the zero fill.  MATLAB keeps the
+ * mxCreate* matrix (no copy), and there the uninitialised one is the cheapest; so is it
+ * under Octave when the call to zeros fails for any reason.
+ */
+static mxArray *output_matrix(size_t n, int ncol)
+{
+#if defined(HAVE_OCTAVE)
+    mxArray *size[2], *z = NULL;
+    size[0] = mxCreateDoubleScalar((double)n);
+    size[1] = mxCreateDoubleScalar((double)ncol);
+    if (mexCallMATLAB(1, &z, 2, size, "zeros") != 0)
+        z = NULL;
+    mxDestroyArray(size[0]);
+    mxDestroyArray(size[1]);
+    if (z && mxIsDouble(z) && !mxIsComplex(z) && mxGetM(z) == n &&
+        mxGetN(z) == (size_t)ncol && (n == 0 || mxGetPr(z)))
+        return z;
+    if (z)
+        mxDestroyArray(z);
+#endif
+    return mxCreateUninitNumericMatrix((mwSize)n, (mwSize)ncol, mxDOUBLE_CLASS, mxREAL);
+}
+
 /* ---- the call --------------------------------------------------------------------------- */
 
 void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
@@ -433,8 +464,7 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
     }
     /* uninitialised: the batch writes every element of every row that does not fail, and a
      * failing row makes the call an error (nothing is returned) */
-    plhs[0] = mxCreateUninitNumericMatrix((mwSize)n, MFMC_RESULT_MFEVAL_COLUMNS,
-                                          mxDOUBLE_CLASS, mxREAL);
+    plhs[0] = output_matrix(n, MFMC_RESULT_MFEVAL_COLUMNS);
     y = mxGetPr(plhs[0]);
     memset(&out, 0, sizeof out);
     for (int f = 0; f < MFMC_RESULT_MFEVAL_COLUMNS; f++)

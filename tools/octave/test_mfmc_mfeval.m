@@ -165,6 +165,21 @@ function test_mfmc_mfeval(srcdir, cli)
   report('oct 3.10', isequal(a, b) && c(19) == 40 && a(19) ~= 40, ...
          sprintf('omega %.6g, %.6g, %.6g', a(19), b(19), c(19)));
 
+  % 3.11 each call's output is an array of its own (under Octave it is made by zeros, not
+  % copied: output_matrix in mfmc_mfeval.c): a later call, of the same size or in place of
+  % a copy, leaves an earlier result and Octave's own zeros as they were
+  x1 = [4000 0.1 0.05 0 0 16.7; 3000 -0.05 -0.1 0.02 0 10];
+  x2 = [5000 0 0.2 -0.03 0 20; 2000 0.15 0 0 0 5];
+  a = mfmc_mfeval(mf61, x1, 111);
+  keep = a + 0;
+  b = mfmc_mfeval(mf61, x2, 111);
+  c = a;
+  d = mfmc_mfeval(mf61, x1, 111);
+  z = zeros(2, 30);
+  ok = isequal(a, keep) && isequal(c, keep) && isequal(d, keep) && ~isequal(b, keep) && ...
+       all(z(:) == 0) && all(isfinite(b(:)));
+  report('oct 3.11', ok, sprintf('Fy %.6g kept after a call giving %.6g', a(1, 2), b(1, 2)));
+
   printf('%d passed, %d failed\n', npass, nfail);
   if nfail
     exit(1);
