@@ -172,7 +172,7 @@ static void points_free(points *p)
 #define MFMC_BENCH_ROAD_SMOOTH MFMC_TEST_DATA_DIR "/road/quad_krbi.crg"
 
 enum kind { K_STEADY, K_STEADY_BATCH, K_WHEEL, K_WHEEL_BATCH, K_STI, K_TIR_LOAD, K_TIR_PARSE,
-            K_WHEEL_ROAD };
+            K_WHEEL_ROAD, K_STI_WHEEL };
 
 typedef struct workload {
     const char *name;
@@ -211,6 +211,8 @@ typedef struct job {
     sti_point *sti_pts; /* the points' TYR501 arguments */
     size_t path_len;
 #endif
+    mfmc_wheel_input *sti_in; /* K_STI_WHEEL: the wheel states TYR501 forms at the points */
+    mfmc_options sti_opt;     /* ... and the options it evaluates them with */
     mfmc_road *road;               /* K_WHEEL_ROAD: the road (MFMC_BENCH_ROAD's file) */
     mfmc_road_wheel_input *road_in; /* its inputs, formed before the timed loop */
     int failed;
@@ -323,6 +325,63 @@ static void sti_close(job *j)
     free(j->wrkarr);
     free(j->iwrkar);
 }
+
+/*
+ * K_STI_WHEEL: mfmc_eval_wheel on the very states TYR501 evaluates at the STI rows' points,
+ * the baseline of the STI frame's cost (issue 17, target 4).  The states come from the
+ * public kinematics of mfmc/sti.h on the flat road z = 0, the options from TYR501's own
+ * report (VARINF 59 model, 60 transient; DEQVAR stays 0, so u = v = 0).  That both
+ * evaluate the same thing is checked, not assumed: every point's Fxw, Fyw, Mzw must equal
+ * TYR501's VARINF 1, 2, 6 bit for bit, else the row fails.
+ */
+static int sti_wheel_open(job *j)
+{
+    static const double normal[3] = {0.0, 0.0, 1.0}, spin0[3] = {0.0, 0.0, 0.0};
+    workload sw = *j->w;
+    job s;
+    size_t n = j->pts->n;
+    int bad = 0;
+    memset(&s, 0, sizeof s);
+    sw.kind = K_STI;
+    s.w = &sw;
+    s.pts = j->pts;
+    if (sti_open(&s) != 0 || s.nvars < 60 || !(j->sti_in = calloc(n, sizeof *j->sti_in))) {
+        sti_close(&s);
+        return -1;
+    }
+    memset(&j->sti_opt, 0, sizeof j->sti_opt);
+    for (size_t i = 0; i < n && !bad; i++) {
+        const sti_point *q = &s.sti_pts[i];
+        double f[3], m[3], road_point[3] = {q->dis[0], q->dis[1], 0.0};
+        mfmc_sti_kinematics k;
+        mfmc_wheel_input *in = &j->sti_in[i];
+        mfmc_result r;
+        int ierr = 0;
+        sti_call(&s, MFMC_STI_NORMAL, q, f, m, &ierr);
+        j->sti_opt.model = (mfmc_model)(int)s.varinf[MFMC_STI_V_MODEL];
+        if (ierr >= 2 || mfmc_sti_kinematics_compute(q->dis, q->tramat, q->vel, spin0,
+                                                     q->omegar, road_point, normal,
+                                                     &k) != MFMC_OK) {
+            bad = 1;
+            break;
+        }
+        in->h = k.h;
+        in->dhdt = k.dhdt;
+        in->gamma = k.gamma;
+        in->vx = k.vx;
+        in->vy = k.vy;
+        in->omega = k.omega;
+        in->transient = s.varinf[MFMC_STI_V_TRANSIENT] != 0.0;
+        bad = mfmc_eval_wheel(j->tyre, &j->sti_opt, in, &r) > MFMC_WARNING ||
+              r.fx != s.varinf[MFMC_STI_V_FXW] || r.fy != s.varinf[MFMC_STI_V_FYW] ||
+              r.mz != s.varinf[MFMC_STI_V_MZW];
+    }
+    sti_close(&s);
+    if (bad)
+        fprintf(stderr, "mfmc_bench: %s: mfmc_eval_wheel does not reproduce TYR501 at the "
+                "benchmark's points\n", j->w->path);
+    return bad ? -1 : 0;
+}
 #endif
 
 static int job_open(job *j)
@@ -346,6 +405,13 @@ static int job_open(job *j)
     if (mfmc_tyre_load(w->path, NULL, &j->tyre, err, sizeof err) > MFMC_WARNING) {
         fprintf(stderr, "mfmc_bench: %s\n", err);
         return -1;
+    }
+    if (w->kind == K_STI_WHEEL) {
+#ifdef MFMC_BENCH_HAVE_STI
+        return sti_wheel_open(j);
+#else
+        return -1;
+#endif
     }
     if (w->kind == K_WHEEL_ROAD) {
         /* the wheel-level points over an OpenCRG road (x 1 ... 9 m, y within +-0.4 m): the
@@ -398,6 +464,7 @@ static void job_close(job *j)
     free(j->status);
     free(j->text);
     free(j->road_in);
+    free(j->sti_in);
     mfmc_road_free(&j->road);
     mfmc_tyre_free(&j->tyre);
 #ifdef MFMC_BENCH_HAVE_STI
@@ -439,6 +506,13 @@ static size_t job_pass(job *j)
             in.vy = p->vy[i];
             in.omega = p->omega[i];
             if (mfmc_eval_wheel(j->tyre, &w->opt, &in, &r) > MFMC_WARNING)
+                j->failed = 1;
+            acc += r.fy;
+        }
+        break;
+    case K_STI_WHEEL:
+        for (size_t i = 0; i < n; i++) {
+            if (mfmc_eval_wheel(j->tyre, &j->sti_opt, &j->sti_in[i], &r) > MFMC_WARNING)
                 j->failed = 1;
             acc += r.fy;
         }
@@ -843,12 +917,18 @@ int main(int argc, char **argv)
                 50 * DEG, 0, 0, L_MALLOC, "MC 97 wheel,  scalar (improved)", 0),
             ROW("MC 97 wheel, smooth OpenCRG road (improved)", front, K_WHEEL_ROAD, improved,
                 50 * DEG, 1, 0, L_MALLOC, "MC 97 wheel,  scalar (improved)", 0),
+            /* issue 17's target 4: TYR501 at most 10 % over mfmc_eval_wheel on the states
+             * TYR501 itself evaluates (sti_wheel_open) */
+            ROW("STI states, mfmc_eval_wheel, MF 6.1", mf61, K_STI_WHEEL, none, 5 * DEG, 0, 0,
+                L_MALLOC, NULL, 0),
             ROW("STI TYR501 call, MF 6.1 (file's mode)", mf61, K_STI, none, 5 * DEG, 0, 0,
-                L_MALLOC, NULL, 1),
+                L_MALLOC, "STI states, mfmc_eval_wheel, MF 6.1", 1),
             ROW("STI TYR501 call, MF 6.1 (steady, ISWTCH 104)", mf61, K_STI, none, 5 * DEG, 104,
                 0, L_MALLOC, NULL, 0),
+            ROW("STI states, mfmc_eval_wheel, MC 97", front, K_STI_WHEEL, none, 50 * DEG, 0,
+                0, L_MALLOC, NULL, 0),
             ROW("STI TYR501 call, MC 97 (file's mode)", front, K_STI, none, 50 * DEG, 0, 0,
-                L_MALLOC, NULL, 0),
+                L_MALLOC, "STI states, mfmc_eval_wheel, MC 97", 0),
             ROW(".tir load (read + parse + create), MF 6.1", mf61, K_TIR_LOAD, none, 0, 0, 0,
                 L_MALLOC, NULL, 0),
             ROW(".tir parse from memory, MF 6.1", mf61, K_TIR_PARSE, none, 0, 0, 0, L_MALLOC,
@@ -902,7 +982,8 @@ int main(int argc, char **argv)
             for (size_t b = 0; list[k].base && b < k; b++)
                 if (!strcmp(list[b].w.name, list[k].base))
                     base = single[b];
-            print_row(w->name, 1, m, base, "scalar");
+            /* the STI rows are taken against mfmc_eval_wheel on their own states */
+            print_row(w->name, 1, m, base, w->kind == K_STI ? "eval_wheel" : "scalar");
             if (list[k].all_cores && s.threads > 1) {
                 m = measure(w, &pts, s.threads, s.reps);
                 print_row(w->name, s.threads, m, single[k], "1 core");
