@@ -3,7 +3,8 @@
  * Evangelou & Limebeer (2004): thesis Appendix A.2 (A.13-A.21), coefficient-level form of
  * mc-magic-formula.md.
  *
- * Structure of one evaluation (each sub-term is computed once):
+ * Structure of one evaluation (each sub-term is computed once; the transcendental functions
+ * of all of them in five rounds of independent pieces side by side, mc_curves):
  *   pure slip   Fx0 (A.16), Fy0 with the camber arctan INSIDE the sine (A.17), the
  *               gamma = 0 force Fy00 that the trail acts on (A.18)
  *   trail       t (A.19-A.20) on the equivalent slip angle alpha_t, residual torque Mzr
@@ -67,15 +68,30 @@ MC_HELPER double mf_arg(double bx, double e)
     return bx * (1.0 - e) + e * vm_atan(bx);
 }
 
-/* sin(k arctan z) / z, with its limit k at z = 0 (series to O(z^4), exact to rounding for
- * |z| < 1e-4).  Ky = pKy1 Fz0 sin(pKy2 arctan z) / ... with z proportional to Fz, so
- * Ky / Fz needs this quotient. */
+/* sin(k arctan z) / z given its numerator s = sin(k arctan z), with its limit k at z = 0
+ * (series to O(z^4), exact to rounding for |z| < 1e-4).  Ky = pKy1 Fz0 sin(pKy2 arctan z)
+ * / ... with z proportional to Fz, so Ky / Fz needs this quotient. */
+MC_HELPER double sin_atan_over_given(double k, double z, double s)
+{
+    return fabs(z) < 1e-4 ? k - z * z * (k / 3.0 + k * k * k / 6.0) : s / z;
+}
+
 MC_HELPER double sin_atan_over(double k, double z)
 {
-    if (fabs(z) < 1e-4)
-        return k - z * z * (k / 3.0 + k * k * k / 6.0);
-    return vm_sin(k * vm_atan(z)) / z;
+    return sin_atan_over_given(k, z, vm_sin(k * vm_atan(z)));
 }
+
+/* Before a loop over independent pieces of one point (its curves): a vector loop in the
+ * scalar entries, fully unrolled in the vectorised batch, whose lanes are points -- the
+ * scheme of mf6.h (MFMC_MF6_SIDE_BY_SIDE), for the same reasons.  A lane performs the
+ * operations of the piece alone, so the doubles are those of one piece after another. */
+#if MFMC_MC_VECTOR && defined(__GNUC__)
+#define MC_SIDE_BY_SIDE _Pragma("GCC unroll 8")
+#elif defined(__GNUC__) && !defined(__clang__)
+#define MC_SIDE_BY_SIDE _Pragma("omp simd")
+#else
+#define MC_SIDE_BY_SIDE
+#endif
 
 #if !MFMC_MC_VECTOR
 #define REQUIRE(cond, ...)                              \
@@ -259,6 +275,8 @@ typedef struct mc_slip {
     double fy00;
     double muy, kyn, fy0;       /* A.17: Dy/Fz, Ky/Fz, Fy0 */
     double gxa, gyk;            /* combined-slip weights */
+    double rsq;                 /* (Kx kappa / Ky0)^2, limited (the trail and Mzr) */
+    double dt, cos_trail, cos_t; /* the trail t = Dt cos_trail cos_t (A.19-A.20) */
 } mc_slip;
 
 /* One input against a limit pair: its clipped value, with the flag bit when it changed. */
@@ -341,13 +359,37 @@ MC_INLINE double sigma_alpha(const mfmc_mc_const *c, double kyn, double fz, doub
     return kyn * fz * (poly > 0.0 ? poly : 0.0);
 }
 
-/* Pure slip (A.16-A.18) and the combined-slip weights at a clamped point.  with_fy00 = 0
- * skips the gamma = 0 force Fy00 (and its Ky0, By0) where Fy0 does not need it, i.e. at
- * gamma != 0: only the trail and Mzr use it there. */
-MC_INLINE void mc_slip_forces(const mfmc_mc_const *c, double fz, double kappa, double alpha,
-                           double gamma, int with_fy00, mc_slip *o)
+/* The curves of a point, each piece's slot in the side-by-side loops of mc_curves. */
+enum {
+    MC_FX0, MC_FY00, MC_FY_ALPHA, MC_FY_GAMMA, MC_TRAIL, MC_GXA, MC_GYK, MC_NCURVES = 8
+};
+
+/*
+ * Pure slip (A.16-A.18), the trail's cosine (A.19-A.20) and the combined-slip weights at a
+ * clamped point: every transcendental function of the form, 19 of them, in five rounds of
+ * independent pieces computed side by side (MC_SIDE_BY_SIDE) instead of one chain after
+ * another:
+ *   1. exp of the two load factors (Kx/Fz, Dy0/Fz);
+ *   2. arctan of the Ky0 and Ky arguments and of the trail's Et argument;
+ *   3. the sines of the two Ky, and cos(alpha) of the trail (A.19);
+ *   4. the curves' inner arctan(B x (1 - E) + E arctan(B x)) (A.13): Fx0, Fy00, the alpha and
+ *      gamma parts of Fy0, the trail, G_xalpha, G_ykappa (the weights with E = 0, for
+ *      which the form gives arctan(B x) bit for bit);
+ *   5. their sines and cosines.
+ * Unused lanes hold finite values and are ignored.  Every value is the same double as
+ * when the pieces are evaluated one by one (each lane performs that piece's operations).
+ * Shortcuts that select rather than skip: Fx0 = 0 and G_ykappa = 1 at kappa = 0, and at
+ * gamma = 0 Fy0 = Fy00 (every term reduces to it exactly).
+ */
+MC_INLINE void mc_curves(const mfmc_mc_const *c, double fz, double kappa, double alpha,
+                         double gamma, mc_slip *o)
 {
-    double sk, bx, ex, by, ey, kgn, bg, bxa, byk;
+    double sk, bx, ex, by, ey, kgn, bg, bxa, byk, d3, z0, z1, bt, et, ratio;
+    double ein[2], eout[2];
+    double ain[4], aout[4], sin_in[4], sout[4];
+    int scos[4];
+    double b[MC_NCURVES], x[MC_NCURVES], e[MC_NCURVES], w[MC_NCURVES], y[MC_NCURVES];
+    int cosine[MC_NCURVES];
 
     o->dfz = fz * c->inv_fz0 - 1.0;
     o->g2 = gamma * gamma;
@@ -355,45 +397,99 @@ MC_INLINE void mc_slip_forces(const mfmc_mc_const *c, double fz, double kappa, d
     sk = (kappa > 0.0) - (kappa < 0.0);
     o->sa = (alpha > 0.0) - (alpha < 0.0);
 
-    /* ---- longitudinal, pure slip (A.16) ---- */
-    o->mux = c->pdx1 + c->pdx2 * o->dfz;                          /* Dx / Fz */
-    o->kxn = (c->pkx1 + c->pkx2 * o->dfz) * vm_exp(c->pkx3 * o->dfz); /* Kx / Fz */
-    bx = o->kxn / dsafe(c->cx * o->mux);                          /* Bx = Kx / (Cx Dx) */
+    /* ---- round 1: the load factors ---- */
+    ein[0] = c->pkx3 * o->dfz;
+    ein[1] = c->pdy2 * o->dfz;
+    MC_SIDE_BY_SIDE
+    for (int i = 0; i < 2; i++)
+        eout[i] = vm_exp(ein[i]);
+    o->mux = c->pdx1 + c->pdx2 * o->dfz;                   /* Dx / Fz (A.16) */
+    o->kxn = (c->pkx1 + c->pkx2 * o->dfz) * eout[0];       /* Kx / Fz */
+    o->muy0 = c->pdy1 * eout[1];                           /* Dy0 / Fz (A.18) */
+
+    /* ---- rounds 2 and 3: Ky0, Ky (A.17, A.18) and the trail's Et, cos(alpha) ---- */
+    bt = (c->qbz1 + c->qbz2 * o->dfz) * (1.0 + c->qbz5 * o->ag + c->qbz6 * o->g2);
+    d3 = dsafe(c->pky3 + c->pky4 * o->g2);
+    z0 = fz * c->inv_fz0 / c->pky3;
+    z1 = fz * c->inv_fz0 / d3;
+    ain[0] = z0;
+    ain[1] = z1;
+    ain[2] = bt * c->ct * alpha;
+    ain[3] = 0.0;
+    MC_SIDE_BY_SIDE
+    for (int i = 0; i < 4; i++)
+        aout[i] = vm_atan(ain[i]);
+    sin_in[0] = c->pky2 * aout[0], scos[0] = 0;
+    sin_in[1] = c->pky2 * aout[1], scos[1] = 0;
+    sin_in[2] = alpha, scos[2] = 1;  /* cos(alpha) of the trail (A.19; see mfmc_mc_eval) */
+    sin_in[3] = 0.0, scos[3] = 0;
+    MC_SIDE_BY_SIDE
+    for (int i = 0; i < 4; i++)
+        sout[i] = vm_sin_or_cos(sin_in[i], scos[i]);
+    o->ky0n = c->pky1 * sin_atan_over_given(c->pky2, z0, sout[0]) / c->pky3; /* Ky0 / Fz */
+    o->cos_t = sout[2];
+    et = (c->qez1 + c->qez2 * o->dfz) * (1.0 + c->qez5 * gamma * TWO_OVER_PI * aout[2]);
+
+    /* ---- the curves' coefficients ---- */
+    bx = o->kxn / dsafe(c->cx * o->mux);                   /* Bx = Kx / (Cx Dx) */
     ex = (c->pex1 + c->pex2 * o->dfz + c->pex3 * o->dfz * o->dfz) * (1.0 - c->pex4 * sk);
-    /* at kappa = 0 the sine form is exactly 0: skip its three calls (same result) */
-    o->fx0 = kappa != 0.0 ? o->mux * fz * vm_sin(c->cx * vm_atan(mf_arg(bx * kappa, ex))) : 0.0;
-
-    /* ---- the gamma = 0 lateral force the trail acts on (A.18) ---- */
-    o->muy0 = c->pdy1 * vm_exp(c->pdy2 * o->dfz);                    /* Dy0 / Fz */
-    o->ky0n = o->by0 = o->fy00 = 0.0;
-    if (with_fy00 || gamma == 0.0) {
-        o->ky0n = ky0n_of(c, fz);                                 /* Ky0 / Fz */
-        o->by0 = o->ky0n / dsafe(c->cy * o->muy0);
-        o->fy00 = o->muy0 * fz * vm_sin(c->cy * vm_atan(mf_arg(o->by0 * alpha, c->pey1)));
-    }
-
-    /* ---- lateral, pure slip (A.17): camber arctan inside the sine ---- */
+    o->by0 = o->ky0n / dsafe(c->cy * o->muy0);
     if (gamma != 0.0) {
-        o->muy = o->muy0 / dsafe(1.0 + c->pdy3 * o->g2);          /* Dy / Fz */
-        o->kyn = kyn_of(c, fz, o->g2);                            /* Ky / Fz */
-        by = o->kyn / dsafe(c->cy * o->muy);
-        ey = c->pey1 + c->pey2 * o->g2 + c->pey4 * gamma * o->sa;
-        kgn = c->pky6 + c->pky7 * o->dfz;                         /* Kgamma / Fz */
-        bg = kgn / dsafe(c->cg * o->muy);
-        o->fy0 = o->muy * fz * vm_sin(c->cy * vm_atan(mf_arg(by * alpha, ey))
-                                   + c->cg * vm_atan(mf_arg(bg * gamma, c->eg)));
+        o->muy = o->muy0 / dsafe(1.0 + c->pdy3 * o->g2);  /* Dy / Fz */
+        o->kyn = c->pky1 * sin_atan_over_given(c->pky2, z1, sout[1]) / d3
+                 / dsafe(1.0 + c->pky5 * o->g2);           /* Ky / Fz */
     } else {
-        /* at gamma = 0 every term above reduces exactly (bit for bit) to Fy00 */
+        /* at gamma = 0 every term reduces exactly (bit for bit) to those of Fy00 */
         o->muy = o->muy0;
         o->kyn = o->ky0n;
-        o->fy0 = o->fy00;
     }
-
-    /* ---- combined slip, cosine weights (1 at pure slip) ---- */
+    by = o->kyn / dsafe(c->cy * o->muy);
+    ey = c->pey1 + c->pey2 * o->g2 + c->pey4 * gamma * o->sa;
+    kgn = c->pky6 + c->pky7 * o->dfz;                      /* Kgamma / Fz */
+    bg = kgn / dsafe(c->cg * o->muy);
+    /* Kx kappa / Ky0, limited like the slips so that its square stays finite */
+    ratio = clampd(o->kxn * kappa / dsafe(o->ky0n), -SLIP_LIMIT, SLIP_LIMIT);
+    o->rsq = ratio * ratio;
     bxa = c->rbx1 / sqrt(1.0 + c->rbx2 * c->rbx2 * kappa * kappa); /* rBx1 cos(atan(rBx2 k)) */
-    o->gxa = vm_cos(c->cxa * vm_atan(bxa * alpha));
     byk = c->rby1 / sqrt(1.0 + c->rby2 * c->rby2 * (alpha - c->rby3) * (alpha - c->rby3));
-    o->gyk = kappa != 0.0 ? vm_cos(c->cyk * vm_atan(byk * kappa)) : 1.0; /* exactly 1 at 0 */
+
+    /* ---- round 4: B, x, E of each curve (A.13), and its outer factor C ---- */
+    b[MC_FX0] = bx, x[MC_FX0] = kappa, e[MC_FX0] = ex, w[MC_FX0] = c->cx;
+    b[MC_FY00] = o->by0, x[MC_FY00] = alpha, e[MC_FY00] = c->pey1, w[MC_FY00] = c->cy;
+    b[MC_FY_ALPHA] = by, x[MC_FY_ALPHA] = alpha, e[MC_FY_ALPHA] = ey, w[MC_FY_ALPHA] = c->cy;
+    b[MC_FY_GAMMA] = bg, x[MC_FY_GAMMA] = gamma, e[MC_FY_GAMMA] = c->eg;
+    w[MC_FY_GAMMA] = c->cg;
+    /* |alpha_t| = sqrt(alpha^2 + (Kx kappa/Ky0)^2); the cosine is even in alpha_t */
+    b[MC_TRAIL] = bt, x[MC_TRAIL] = sqrt(alpha * alpha + o->rsq), e[MC_TRAIL] = et;
+    w[MC_TRAIL] = c->ct;
+    b[MC_GXA] = bxa, x[MC_GXA] = alpha, e[MC_GXA] = 0.0, w[MC_GXA] = c->cxa;
+    b[MC_GYK] = byk, x[MC_GYK] = kappa, e[MC_GYK] = 0.0, w[MC_GYK] = c->cyk;
+    b[7] = 0.0, x[7] = 0.0, e[7] = 0.0, w[7] = 0.0;        /* (unused) */
+    MC_SIDE_BY_SIDE
+    for (int i = 0; i < MC_NCURVES; i++)
+        y[i] = vm_atan(mf_arg(b[i] * x[i], e[i]));
+    /* ---- round 5: C times it in the sine or cosine; Fy0's two parts in one sine ---- */
+    MC_SIDE_BY_SIDE
+    for (int i = 0; i < MC_NCURVES; i++) {
+        cosine[i] = i == MC_TRAIL || i == MC_GXA || i == MC_GYK;
+        x[i] = w[i] * y[i];
+    }
+    x[MC_FY_ALPHA] = c->cy * y[MC_FY_ALPHA] + c->cg * y[MC_FY_GAMMA];
+    MC_SIDE_BY_SIDE
+    for (int i = 0; i < MC_NCURVES; i++)
+        y[i] = vm_sin_or_cos(x[i], cosine[i]);
+
+    /* ---- the forces and weights ---- */
+    /* at kappa = 0 the sine form is exactly 0 */
+    o->fx0 = kappa != 0.0 ? o->mux * fz * y[MC_FX0] : 0.0;
+    o->fy00 = o->muy0 * fz * y[MC_FY00];
+    /* lateral, pure slip (A.17): camber arctan inside the sine */
+    o->fy0 = gamma != 0.0 ? o->muy * fz * y[MC_FY_ALPHA] : o->fy00;
+    o->gxa = y[MC_GXA];
+    o->gyk = kappa != 0.0 ? y[MC_GYK] : 1.0; /* exactly 1 at 0 */
+    o->dt = fz * c->rc_fz0 * (c->qdz1 + c->qdz2 * o->dfz)
+            * (1.0 + c->qdz3 * o->ag + c->qdz4 * o->g2);
+    o->cos_trail = y[MC_TRAIL];
 }
 
 #if !MFMC_MC_VECTOR
@@ -402,7 +498,7 @@ void mfmc_mc_forces_only(const mfmc_mc_const *c, double fz, double kappa, double
 {
     mc_slip s;
     (void)mc_limits(c, &fz, &kappa, &alpha, &gamma);
-    mc_slip_forces(c, fz, kappa, alpha, gamma, 0, &s);
+    mc_curves(c, fz, kappa, alpha, gamma, &s);
     *fx = s.gxa * s.fx0;
     *fy = -(s.gyk * s.fy0); /* ISO ([decision] of mc-magic-formula.md) */
 }
@@ -424,37 +520,28 @@ MFMC_MC_FN void mfmc_mc_eval(const mfmc_mc_const *c, const mfmc_params *p, doubl
                              mfmc_mc_forces *out)
 {
     mc_slip s;
-    double dfz, g2, ag;
-    double ratio, rsq, cosa, cos_t;
-    double bt, dt, et, t, shr, br, dr, mzr;
+    double dfz, ag;
+    double rsq, cosa;
+    double t, shr, br, dr, mzr;
     double fx, fy, mz;
 
     (void)p;
     (void)mc_limits(c, &fz, &kappa, &alpha, &gamma);
-    mc_slip_forces(c, fz, kappa, alpha, gamma, 1, &s);
+    mc_curves(c, fz, kappa, alpha, gamma, &s);
     dfz = s.dfz;
-    g2 = s.g2;
     ag = s.ag;
+    rsq = s.rsq;
 
     /* ---- pneumatic trail (A.19-A.20) on the equivalent slip angle ---- */
-    /* Kx kappa / Ky0, limited like the slips so that its square stays finite */
-    ratio = clampd(s.kxn * kappa / dsafe(s.ky0n), -SLIP_LIMIT, SLIP_LIMIT);
-    rsq = ratio * ratio;
     /* The trail's cosine factor is A.19's cos(alpha), alpha the slip angle itself (A.11:
      * alpha = arctan(Vsy / |Vx|), an angle, not its tangent): the 1/sqrt(1 + alpha^2) of
      * mc-magic-formula.md is cos(arctan alpha), which equals cos(alpha) only when alpha
      * stands for tan(alpha) (MF-Tyre's cos(alpha') = Vcx / Vc, with tan alpha' =
      * Vcy / Vcx) -- 1.9 % apart at 0.5 rad.  The thesis models follow the thesis (issue
      * 22).  The residual torque's Dr has no equation in the thesis: it keeps the
-     * specification's factor. */
-    cos_t = vm_cos(alpha);                   /* (A.19) */
+     * specification's factor.  (cos(alpha) and the trail's curve: mc_curves.) */
     cosa = 1.0 / sqrt(1.0 + alpha * alpha);  /* Dr, mc-magic-formula.md */
-    bt = (c->qbz1 + c->qbz2 * dfz) * (1.0 + c->qbz5 * ag + c->qbz6 * g2);
-    dt = fz * c->rc_fz0 * (c->qdz1 + c->qdz2 * dfz) * (1.0 + c->qdz3 * ag + c->qdz4 * g2);
-    et = (c->qez1 + c->qez2 * dfz)
-         * (1.0 + c->qez5 * gamma * TWO_OVER_PI * vm_atan(bt * c->ct * alpha));
-    /* |alpha_t| = sqrt(alpha^2 + (Kx kappa/Ky0)^2); the cosine is even in alpha_t */
-    t = dt * vm_cos(c->ct * vm_atan(mf_arg(bt * sqrt(alpha * alpha + rsq), et))) * cos_t;
+    t = s.dt * s.cos_trail * s.cos_t;
 
     /* ---- residual torque ---- */
     shr = (c->qhz3 + c->qhz4 * dfz) * gamma;
