@@ -27,9 +27,10 @@ target_include_directories(mfmc_layer_obj PRIVATE ${PROJECT_SOURCE_DIR}/include
 target_compile_options(mfmc_core_obj PRIVATE
   $<$<C_COMPILER_ID:GNU,Clang>:-ffp-contract=off -fno-math-errno -fno-trapping-math
   -fopenmp-simd>)
-# The x86-64-v3 copy of the scalar entries exists for speed: at -O3 in every optimised build
+# The x86-64-v3 copies of the scalar entries exist for speed: at -O3 in every optimised build
 # (at -O2 gcc 12 leaves the curve loops, once inlined, unvectorised; src/core/mf6.h).
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/core/mf6_scalar_v3.c PROPERTIES
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/core/mf6_scalar_v3.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/core/mc_scalar_v3.c PROPERTIES
   COMPILE_OPTIONS "$<$<AND:$<C_COMPILER_ID:GNU>,$<NOT:$<CONFIG:Debug>>>:-O3>")
 # Hidden visibility: the shared library exports exactly what the public headers declare
 # with MFMC_API (mfmc/export.h; tests/hardening/check_exports.cmake).

@@ -20,6 +20,10 @@
  *   mcmf 13    mfmc_mc_prepare: bad property sets, each with its expected status and key
  *   mcmf 14    what each lambda scale factor multiplies (expected values by hand from
  *              the value table)
+ *   mcmf 15    the x86-64-v3 build of the entries (mc_scalar_v3.c) against the baseline
+ *              ones, every double bit for bit, and mfmc_mc_forces_only against
+ *              mfmc_mc_eval's Fx, Fy (its contract: exactly those doubles), over grids
+ *              that include the shortcuts (kappa = 0, gamma = 0, Fz <= 0) and the limits
  */
 #include <math.h>
 #include <stddef.h>
@@ -720,6 +724,68 @@ static void test_prepare(void **state)
     }
 }
 
+/* mcmf 15: one double against another, bit for bit (a NaN would differ from itself) */
+static void expect_bits(const char *id, const char *what, double got, double want,
+                        double fz, double k, double a, double g)
+{
+    if (memcmp(&got, &want, sizeof got) != 0)
+        fail_msg("[%s] %s: %.17g against %.17g at Fz %g, kappa %g, alpha %g, gamma %g", id,
+                 what, got, want, fz, k, a, g);
+}
+
+static void test_v3_entries(void **state)
+{
+    static const struct {
+        const char *id;
+        enum set set;
+        double fz[4];          /* loads [N] */
+        double kmax, amax, gmax; /* the grid: -max ... max in 9 steps, 0 among them */
+        double vx;
+    } rows[] = {
+        {"mcmf 15.1", FRONT, {300, 1600, 3000, 6000}, 0.3, 0.3, 60 * DEG, 20},
+        {"mcmf 15.2", REAR, {500, 2500, 4000, 9000}, 0.3, 0.3, 60 * DEG, 40},
+        {"mcmf 15.3", FRONT, {0, -100, 1e-9, 1e7}, 1.0, 1.5, 89 * DEG, 0.5},
+        {"mcmf 15.4", REAR, {1600, 1600, 1600, 1600}, 2e6, 2e6, 3.0, 1e5},
+        {"mcmf 15.5", FRONT, {1600, 800, 2400, 4000}, 1e-5, 1e-5, 1e-5, 10},
+    };
+    int cpu = mfmc_cpu_level();
+    (void)state;
+    if (!mfmc_mc_v3_available(cpu))
+        print_message("no x86-64-v3 build of the motorcycle entries here: forces_only only\n");
+    for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
+        mfmc_params p;
+        mfmc_mc_const c;
+        size_t npts = 0;
+        prepare_set(rows[i].set, &p, &c);
+        for (int l = 0; l < 4; l++)
+            for (int ik = 0; ik < 9; ik++)
+                for (int ia = 0; ia < 9; ia++)
+                    for (int ig = 0; ig < 9; ig++) {
+                        double fz = rows[i].fz[l], k = rows[i].kmax * (ik - 4) / 4.0;
+                        double a = rows[i].amax * (ia - 4) / 4.0;
+                        double g = rows[i].gmax * (ig - 4) / 4.0;
+                        mfmc_mc_forces base, v3;
+                        double fx, fy;
+                        mfmc_mc_eval(&c, &p, fz, k, a, g, rows[i].vx, &base);
+                        mfmc_mc_forces_only(&c, fz, k, a, g, &fx, &fy);
+                        expect_bits(rows[i].id, "forces_only Fx", fx, base.fx, fz, k, a, g);
+                        expect_bits(rows[i].id, "forces_only Fy", fy, base.fy, fz, k, a, g);
+                        npts++;
+                        if (!mfmc_mc_v3_available(cpu))
+                            continue;
+                        memset(&v3, 0x5a, sizeof v3);
+                        mfmc_mc_eval_v3(&c, fz, k, a, g, rows[i].vx, &v3);
+#define MFMC_EXPECT_V3(f) expect_bits(rows[i].id, "v3 " #f, v3.f, base.f, fz, k, a, g);
+                        MFMC_MC_FORCES_DOUBLES(MFMC_EXPECT_V3)
+#undef MFMC_EXPECT_V3
+                        mfmc_mc_forces_only_v3(&c, fz, k, a, g, &fx, &fy);
+                        expect_bits(rows[i].id, "v3 forces_only Fx", fx, base.fx, fz, k, a, g);
+                        expect_bits(rows[i].id, "v3 forces_only Fy", fy, base.fy, fz, k, a, g);
+                    }
+        assert_int_equal(npts, 4 * 9 * 9 * 9);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -733,6 +799,7 @@ int main(void)
         cmocka_unit_test(test_finite_extreme_set),
         cmocka_unit_test(test_prepare),
         cmocka_unit_test(test_scaling),
+        cmocka_unit_test(test_v3_entries),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

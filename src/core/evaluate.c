@@ -112,7 +112,10 @@ static int magic_formula(mfmc_tyre *t, const mfmc_setup *s, double fz, double ka
             f = pre->f;
         } else {
             r->flags |= mc_limits(t, s, &fz, &kappa, &alpha, &gamma);
-            mfmc_mc_eval(&t->mc, &t->p, fz, kappa, alpha, gamma, vx, &f);
+            if (t->mc_v3)
+                mfmc_mc_eval_v3(&t->mc, fz, kappa, alpha, gamma, vx, &f);
+            else
+                mfmc_mc_eval(&t->mc, &t->p, fz, kappa, alpha, gamma, vx, &f);
         }
         r->fz_used = fz;
         r->kappa_used = kappa;
@@ -441,7 +444,8 @@ static void mc_swift_step(const mfmc_tyre *t, const mfmc_setup *s, const mfmc_wh
     if (t->p.Q_FCX != 0.0 || t->p.Q_FCY != 0.0) {
         double fl = *fz, kl = w->sl.kappa, al = w->sl.alpha, gl = w->gamma;
         (void)mc_limits(t, s, &fl, &kl, &al, &gl); /* the point's own flags */
-        mfmc_mc_forces_only(&t->mc, fl, kl, al, gl, &fx, &fyv);
+        (t->mc_v3 ? mfmc_mc_forces_only_v3 : mfmc_mc_forces_only)(&t->mc, fl, kl, al, gl,
+                                                                   &fx, &fyv);
     }
     f = mfmc_vertical_swift_factor(&t->p, omega, fx, fyv);
     *fz *= f;

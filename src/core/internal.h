@@ -50,6 +50,7 @@ struct mfmc_tyre {
     mfmc_geometry g_std;    /* the standard model's wheel level: rt = 0, qc = 0 */
     mfmc_mf6_const mf6;     /* MF 5.2/6.x constants (mf6.h) */
     int mf6_v3;             /* use the x86-64-v3 build of the MF 5.2/6.x entries (mf6.h) */
+    int mc_v3;              /* ... and of the motorcycle form's (mf_mc.h) */
     int cpu_level;          /* mfmc_cpu_level() at creation: 0, 3 (x86-64-v3), 4 (v4) */
     mfmc_mc_const mc;       /* motorcycle Magic Formula constants (mf_mc.h) */
     char errmsg[MFMC_ERRMSG_SIZE];

@@ -93,7 +93,7 @@ MC_HELPER double sin_atan_over(double k, double z)
 #define MC_SIDE_BY_SIDE
 #endif
 
-#if !MFMC_MC_VECTOR
+#if !MFMC_MC_VECTOR && !MFMC_MC_V3
 #define REQUIRE(cond, ...)                              \
     do {                                                \
         if (!(cond)) {                                  \
@@ -257,14 +257,19 @@ int mfmc_mc_prepare(mfmc_mc_const *c, const mfmc_params *p, char *errbuf, size_t
     return MFMC_OK;
 }
 
-#endif /* !MFMC_MC_VECTOR */
+#endif /* !MFMC_MC_VECTOR && !MFMC_MC_V3 */
 
 /* The helpers below are inlined into each caller, so that mfmc_mc_eval runs the same
- * straight-line code as a single function would. */
+ * straight-line code as a single function would.  The entries inline every call in them
+ * (MC_FLATTEN), the kernels of vmath.h included, which mc_curves's loops need in order to
+ * vectorise (mf6.h, MFMC_MF6_INLINE_ALL) and which saves the baseline build a call per
+ * sine or cosine. */
 #if defined(__GNUC__)
 #define MC_INLINE static inline __attribute__((always_inline))
+#define MC_FLATTEN __attribute__((flatten))
 #else
 #define MC_INLINE static inline
+#define MC_FLATTEN
 #endif
 
 /* The pure-slip forces and the combined-slip weights of one (clamped) point. */
@@ -305,7 +310,7 @@ MC_INLINE int mc_limits(const mfmc_mc_const *c, double *fz, double *kappa, doubl
     return f;
 }
 
-#if !MFMC_MC_VECTOR
+#if !MFMC_MC_VECTOR && !MFMC_MC_V3
 int mfmc_mc_input_limits(const mfmc_mc_const *c, const mfmc_params *p, int checks,
                          double *fz, double *kappa, double *alpha, double *gamma)
 {
@@ -493,8 +498,9 @@ MC_INLINE void mc_curves(const mfmc_mc_const *c, double fz, double kappa, double
 }
 
 #if !MFMC_MC_VECTOR
-void mfmc_mc_forces_only(const mfmc_mc_const *c, double fz, double kappa, double alpha,
-                         double gamma, double *fx, double *fy)
+MFMC_MC_FN MC_FLATTEN void mfmc_mc_forces_only(const mfmc_mc_const *c, double fz,
+                                               double kappa, double alpha, double gamma,
+                                               double *fx, double *fy)
 {
     mc_slip s;
     (void)mc_limits(c, &fz, &kappa, &alpha, &gamma);
@@ -502,6 +508,9 @@ void mfmc_mc_forces_only(const mfmc_mc_const *c, double fz, double kappa, double
     *fx = s.gxa * s.fx0;
     *fy = -(s.gyk * s.fy0); /* ISO ([decision] of mc-magic-formula.md) */
 }
+#endif
+
+#if !MFMC_MC_VECTOR && !MFMC_MC_V3
 
 void mfmc_mc_relaxation(const mfmc_mc_const *c, double fz, double gamma, double vx,
                         double *sigmax, double *sigmay)
@@ -515,9 +524,9 @@ void mfmc_mc_relaxation(const mfmc_mc_const *c, double fz, double gamma, double 
 
 #endif
 
-MFMC_MC_FN void mfmc_mc_eval(const mfmc_mc_const *c, const mfmc_params *p, double fz,
-                             double kappa, double alpha, double gamma, double vx,
-                             mfmc_mc_forces *out)
+MFMC_MC_FN MC_FLATTEN void mfmc_mc_eval(const mfmc_mc_const *c, const mfmc_params *p,
+                                        double fz, double kappa, double alpha, double gamma,
+                                        double vx, mfmc_mc_forces *out)
 {
     mc_slip s;
     double dfz, ag;

@@ -79,6 +79,9 @@ typedef struct mfmc_mc_forces {
 #define MFMC_MC_FN
 #define MFMC_MC_VECTOR 0
 #endif
+#ifndef MFMC_MC_V3
+#define MFMC_MC_V3 0 /* 1: mc_scalar_v3.c's copy of the scalar entries */
+#endif
 
 /* The doubles of mfmc_mc_forces, in its order (for the batch kernel's arrays). */
 #define MFMC_MC_FORCES_DOUBLES(X)                                                         \
@@ -121,10 +124,22 @@ int mfmc_mc_input_limits(const mfmc_mc_const *c, const mfmc_params *p, int check
  *   mfmc_mc_relaxation: out->sigmax and out->sigmay, sigma_kappa and Ky (c1 + c2 V +
  *   c3 V^2) with Ky of A.17 (A.18 at gamma = 0), which depend on (fz, gamma, vx) only.
  */
-void mfmc_mc_forces_only(const mfmc_mc_const *c, double fz, double kappa, double alpha,
-                         double gamma, double *fx, double *fy);
+#if !MFMC_MC_VECTOR
+MFMC_MC_FN void mfmc_mc_forces_only(const mfmc_mc_const *c, double fz, double kappa,
+                                    double alpha, double gamma, double *fx, double *fy);
+#endif
 void mfmc_mc_relaxation(const mfmc_mc_const *c, double fz, double gamma, double vx,
                         double *sigmax, double *sigmay);
+
+/* ---- the entries above built for x86-64-v3 (mc_scalar_v3.c) ----------------------------- */
+
+/* Whether this build has them and the processor (cpu_level = mfmc_cpu_level(), internal.h)
+ * runs them; they give the baseline entries' doubles bit for bit. */
+int mfmc_mc_v3_available(int cpu_level);
+void mfmc_mc_eval_v3(const mfmc_mc_const *c, double fz, double kappa, double alpha,
+                     double gamma, double vx, mfmc_mc_forces *out);
+void mfmc_mc_forces_only_v3(const mfmc_mc_const *c, double fz, double kappa, double alpha,
+                            double gamma, double *fx, double *fy);
 
 /* ---- the vectorised batch kernel (mc_batch.c) -------------------------------------------- */
 

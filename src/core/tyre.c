@@ -177,6 +177,7 @@ int mfmc_tyre_create(const mfmc_params *params, const mfmc_allocator *alloc,
         st = mfmc_mf6_prepare(&t->mf6, &t->p, errbuf, errlen);
     t->cpu_level = mfmc_cpu_level(); /* the processor's, once per handle (cpu.c) */
     t->mf6_v3 = mfmc_mf6_v3_available(t->cpu_level);
+    t->mc_v3 = mfmc_mc_v3_available(t->cpu_level);
     if (st == MFMC_OK && family == MFMC_FAMILY_MC)
         st = mfmc_mc_prepare(&t->mc, &t->p, errbuf, errlen);
     if (st != MFMC_OK) {
