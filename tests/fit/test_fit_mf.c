@@ -247,15 +247,15 @@ static void test_refit(void **state)
 {
     static const struct fit_row rows[] = {
         {"mffit 1.1", "tir/MagicFormula61_Parameters.tir", 0, 0, 400, NULL, 0, 0, 1.2, 1.0, 4.0, 0, 1, NULL, NULL},
-        /* from the generic file: Mx through the sign-pattern starts of the mx stage (the
+        /* from the generic file: Mx through the separable solve of the mx stage (the
          * example's Mx is a near-cancellation of large QSX2/QSX4/QSX7 terms) */
         {"mffit 1.2", "tir/MagicFormula61_Parameters.tir", 1, 0, 400, NULL, 0, 0, 1.2, 1.0, 4.0, 0, 1, NULL, NULL},
         {"mffit 1.3", "tir/MagicFormula52_Parameters.tir", 0, 0, 400, NULL, 0, 0, 1.2, 1.0, 4.0, 0, 1, NULL, NULL},
         {"mffit 1.4", "tir/MagicFormula52_Parameters.tir", 1, 0, 400, NULL, 0, 0, 1.2, 1.0, 4.0, 0, 1, NULL, NULL},
         {"mffit 1.5", "tir/MagicFormula62_Parameters.tir", 0, 0, 100, NULL, 0, 0, 1.2, 1.0, 4.0, 0, 1, NULL, NULL},
-        /* MF 6.2 from the generic file: Mx is not reached (the sign-pattern search stops near
-         * 18 sd on these 2500 points; fit.md "Accuracy"), so the row leaves Mx out */
-        {"mffit 1.6", "tir/MagicFormula62_Parameters.tir", 1, 0, 100, "fy,fx,comb,mz,my", 0, 0, 1.2, 1.0, 4.0, 0, 1, "Mx", NULL},
+        /* MF 6.2 from the generic file, Mx included: the separable solve of the mx stage
+         * (QSX1-4, QSX10 and QSX2 PPMX1 linear) reaches the noise on these 2500 points */
+        {"mffit 1.6", "tir/MagicFormula62_Parameters.tir", 1, 0, 100, NULL, 0, 0, 1.2, 1.0, 4.0, 0, 1, NULL, NULL},
     };
     (void)state;
     run_rows(rows, sizeof rows / sizeof rows[0]);

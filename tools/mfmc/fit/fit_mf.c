@@ -531,58 +531,290 @@ static void solve_held(mfmc_lm_problem *pr, const mfmc_lm_options *lo, double *x
     free(r);
 }
 
-/* Mx (MX-2) of MF 5.2/6.x: the term QSX4 cos(QSX5 atan((QSX6 Fz/Fz0)^2)) sin(QSX7 gamma +
- * QSX8 atan(QSX9 Fy/Fz0)) and QSX10 atan(QSX11 Fz/Fz0) gamma have basins by the signs of
- * QSX7, QSX9 and QSX11 (a generic file's QSX7 = QSX8 = 0 even starts where the first term
- * has no gradient).  When the solve from the file's values did not converge or left one of
- * these keys undetermined, every sign pattern is solved on a subsample of at most 1000
- * points (60 iterations), the best further there (600), then on all points; kept when it
- * beats the solution from the start file's values. */
-static void mx_multistart(mfmc_lm_problem *pr, const mfmc_lm_options *lo, struct ctx *c,
-                          double *x, unsigned char *held, mf_stage_result *sr)
+/* ---- Mx by separable least squares (MF 5.2/6.x) ------------------------------------------ */
+
+/* MX-2 is linear in QSX1, QSX2, QSX3, QSX4, QSX10, QSX12, QSX13, QSX14 (each multiplies a
+ * term of its own) and in PPMX1 at a given QSX2 (with QSX2 free: in the product QSX2 PPMX1);
+ * the other keys are inside those terms: QSX4's through QSX5-9, QSX10's through QSX11.
+ * deps: the keys a term's column depends on. */
+static const struct {
+    const char *key, *deps;
+} mx_lin[] = {
+    {"QSX1", ""}, {"QSX2", ""}, {"QSX3", ""}, {"QSX4", "QSX5,QSX6,QSX7,QSX8,QSX9"},
+    {"QSX10", "QSX11"}, {"QSX12", ""}, {"QSX13", ""}, {"QSX14", ""}, {"PPMX1", ""},
+};
+#define MX_NLIN (sizeof mx_lin / sizeof mx_lin[0])
+
+/* The separable problem (Golub & Pereyra 1973, variable projection): at given nonlinear
+ * keys theta the linear coefficients beta are the exact linear least-squares solution, so
+ * the solver walks in theta alone and the near-cancellations between linear terms (QSX2
+ * against QSX4 sin(QSX7 gamma), QSX3 against QSX4 QSX8 QSX9 of the example tyres) are no
+ * longer narrow valleys it has to follow.  The columns are the library's Mx with one
+ * linear key at 1 and the others at 0 (MX-2 evaluated once, by the library). */
+struct mxsep {
+    const struct ctx *c;
+    const struct pts *s;
+    mfmc_params p0;                 /* the stage's set with the free linear keys at 0 */
+    size_t nl, nt;                  /* linear unknowns, nonlinear keys */
+    size_t lj[MX_NLIN];             /* stage key of each linear unknown */
+    int lid[MX_NLIN];               /* its parameter id */
+    int prod;                       /* the unknown that is QSX2 PPMX1, or -1 */
+    int qsx2;                       /* the unknown QSX2 (with prod), or -1 */
+    int dyn[MX_NLIN];               /* its column depends on a free theta key */
+    int base_dyn;                   /* the held linear terms depend on a free theta key */
+    size_t tj[MF_STAGE_MAX_KEYS];   /* stage key of each theta */
+    double *ptheta[MF_STAGE_MAX_KEYS]; /* into p0 */
+    double start[MX_NLIN];          /* the unknowns' start values (kept when dropped) */
+    double beta[MX_NLIN];
+    int dropped[MX_NLIN];           /* a column the data do not see (e.g. gamma dpi = 0) */
+    double *a, *q, *base, *t, *w;   /* n x nl weighted columns and their orthonormal basis;
+                                       the model with the free linear keys 0; target; work */
+};
+
+static int deps_on(const char *deps, const char *key)
 {
-    static const char *const trig[] = {"QSX4", "QSX5", "QSX6", "QSX7", "QSX8", "QSX9",
-                                       "QSX10", "QSX11"};
-    static const double mag[] = {5.0, 0.5, 1.0, 0.5, 1.0, 0.1, 0.5, 1.0};
-    int idx[8];
+    size_t kl = strlen(key);
+    for (const char *d = strstr(deps, key); d; d = strstr(d + 1, key))
+        if ((d == deps || d[-1] == ',') && (d[kl] == ',' || d[kl] == '\0'))
+            return 1;
+    return 0;
+}
+
+/* the columns of the dynamic unknowns (all: of every unknown) at the current theta */
+static int mxsep_columns(struct mxsep *m, int all)
+{
+    const struct pts *s = m->s;
+    size_t n = s->n;
+    if ((all || m->base_dyn) &&
+        eval_set(&m->p0, s, m->c->use_mode, m->c->field, m->base, NULL, 0) != 0)
+        return 1;
+    for (size_t l = 0; l < m->nl; l++) {
+        mfmc_params q = m->p0;
+        double *col = m->a + l * n;
+        if (!all && !m->dyn[l])
+            continue;
+        *mfmc_param_ptr(&q, m->lid[l]) = 1.0;
+        if ((int)l == m->prod)
+            *mfmc_param_ptr(&q, m->lid[m->qsx2]) = 1.0;
+        if (eval_set(&q, s, m->c->use_mode, m->c->field, col, NULL, 0) != 0)
+            return 1;
+        for (size_t i = 0; i < n; i++)
+            col[i] -= m->base[i];
+    }
+    /* QSX2 PPMX1's column: Mx(QSX2 = PPMX1 = 1) - Mx(QSX2 = 1) */
+    if (m->prod >= 0 && (all || m->dyn[m->prod] || m->dyn[m->qsx2]))
+        for (size_t i = 0; i < n; i++)
+            m->a[(size_t)m->prod * n + i] -= m->a[(size_t)m->qsx2 * n + i];
+    for (size_t l = 0; l < m->nl; l++) {
+        if (!all && !m->dyn[l])
+            continue;
+        for (size_t i = 0; i < n; i++)
+            m->a[l * n + i] *= s->sw[i];
+    }
+    return 0;
+}
+
+/* beta from the columns: modified Gram-Schmidt (twice, for orthogonality) with the columns
+ * in order; a column whose remainder is below 1e-9 of its norm (the data do not see it, or
+ * it is a combination of the ones before) is dropped and its unknown kept at its start */
+static void mxsep_solve(struct mxsep *m)
+{
+    size_t n = m->s->n, nl = m->nl;
+    double r[MX_NLIN][MX_NLIN] = {{0}};
+    for (size_t i = 0; i < n; i++)
+        m->t[i] = m->s->sw[i] * (m->s->meas[i] - m->base[i]);
+    for (size_t l = 0; l < nl; l++) {
+        double *ql = m->q + l * n, n0 = 0.0, n1 = 0.0;
+        memcpy(ql, m->a + l * n, n * sizeof *ql);
+        for (size_t i = 0; i < n; i++)
+            n0 += ql[i] * ql[i];
+        for (int pass = 0; pass < 2; pass++)
+            for (size_t k = 0; k < l; k++) {
+                double d = 0.0;
+                if (m->dropped[k])
+                    continue;
+                for (size_t i = 0; i < n; i++)
+                    d += m->q[k * n + i] * ql[i];
+                for (size_t i = 0; i < n; i++)
+                    ql[i] -= d * m->q[k * n + i];
+                r[k][l] += d;
+            }
+        for (size_t i = 0; i < n; i++)
+            n1 += ql[i] * ql[i];
+        m->dropped[l] = !(n0 > 0.0) || !(n1 > 1e-18 * n0);
+        if (m->dropped[l]) {
+            /* its start value's share leaves the target */
+            for (size_t i = 0; i < n; i++)
+                m->t[i] -= m->start[l] * m->a[l * n + i];
+            m->beta[l] = m->start[l];
+            continue;
+        }
+        r[l][l] = sqrt(n1);
+        for (size_t i = 0; i < n; i++)
+            ql[i] /= r[l][l];
+    }
+    for (size_t l = nl; l-- > 0;) {
+        double v = 0.0;
+        if (m->dropped[l])
+            continue;
+        for (size_t i = 0; i < n; i++)
+            v += m->q[l * n + i] * m->t[i];
+        for (size_t k = l + 1; k < nl; k++)
+            if (!m->dropped[k])
+                v -= r[l][k] * m->beta[k];
+        m->beta[l] = v / r[l][l];
+    }
+}
+
+static int mxsep_resid(void *ud, const double *th, double *res)
+{
+    struct mxsep *m = ud;
+    size_t n = m->s->n;
+    for (size_t k = 0; k < m->nt; k++)
+        *m->ptheta[k] = th[k];
+    if (mxsep_columns(m, 0) != 0)
+        return 1;
+    mxsep_solve(m);
+    /* model - measured, weighted: sum of the columns times beta, less the target (which
+     * holds the measured values less the held terms) */
+    for (size_t i = 0; i < n; i++)
+        res[i] = -m->s->sw[i] * (m->s->meas[i] - m->base[i]);
+    for (size_t l = 0; l < m->nl; l++)
+        for (size_t i = 0; i < n; i++)
+            res[i] += m->beta[l] * m->a[l * n + i];
+    for (size_t i = 0; i < n; i++)
+        if (!isfinite(res[i]))
+            return 1;
+    return 0;
+}
+
+static void mxsep_free(struct mxsep *m)
+{
+    free(m->a);
+    free(m->q);
+    free(m->base);
+    free(m->t);
+    free(m->w);
+    m->a = m->q = m->base = m->t = m->w = NULL;
+}
+
+/* set up the separable problem of the stage's keys x on the points s; -1 out of memory,
+ * 1 nothing separable (no free linear key) */
+static int mxsep_init(struct mxsep *m, const struct ctx *c, const struct pts *s,
+                      const mf_stage_result *sr, const unsigned char *held, const double *x,
+                      size_t nkeys)
+{
+    size_t n = s->n;
+    int free2 = 0;
+    memset(m, 0, sizeof *m);
+    m->c = c;
+    m->s = s;
+    m->p0 = c->p;
+    m->prod = m->qsx2 = -1;
+    for (size_t j = 0; j < nkeys; j++)
+        *mfmc_param_ptr(&m->p0, mfmc_param_find(sr->key[j])) = x[j];
+    for (size_t j = 0; j < nkeys; j++)
+        free2 |= !held[j] && !strcmp(sr->key[j], "QSX2");
+    for (size_t j = 0; j < nkeys; j++) {
+        size_t t;
+        for (t = 0; t < MX_NLIN && strcmp(mx_lin[t].key, sr->key[j]); t++)
+            ;
+        if (held[j])
+            continue;
+        if (t == MX_NLIN) {
+            m->tj[m->nt] = j;
+            m->ptheta[m->nt] = mfmc_param_ptr(&m->p0, mfmc_param_find(sr->key[j]));
+            m->nt++;
+            continue;
+        }
+        m->lj[m->nl] = j;
+        m->lid[m->nl] = mfmc_param_find(sr->key[j]);
+        m->start[m->nl] = x[j];
+        if (!strcmp(sr->key[j], "QSX2"))
+            m->qsx2 = (int)m->nl;
+        if (!strcmp(sr->key[j], "PPMX1") && free2)
+            m->prod = (int)m->nl;
+        m->nl++;
+    }
+    if (m->nl == 0)
+        return 1;
+    if (m->prod < 0)
+        m->qsx2 = -1;
+    /* the free linear keys (and PPMX1 with QSX2 free) at 0 in p0; the product's start */
+    for (size_t l = 0; l < m->nl; l++)
+        *mfmc_param_ptr(&m->p0, m->lid[l]) = 0.0;
+    if (m->prod >= 0)
+        m->start[m->prod] *= m->start[m->qsx2];
+    for (size_t l = 0; l < m->nl; l++) {
+        const char *deps = "";
+        for (size_t t = 0; t < MX_NLIN; t++)
+            if (!strcmp(mx_lin[t].key, sr->key[m->lj[l]]))
+                deps = mx_lin[t].deps;
+        for (size_t k = 0; k < m->nt; k++)
+            m->dyn[l] |= deps_on(deps, sr->key[m->tj[k]]);
+    }
+    /* a held linear key whose term depends on a free theta key (QSX4 held, QSX7 free) */
+    for (size_t j = 0; j < nkeys; j++)
+        for (size_t t = 0; held[j] && t < MX_NLIN; t++)
+            if (!strcmp(mx_lin[t].key, sr->key[j]))
+                for (size_t k = 0; k < m->nt; k++)
+                    m->base_dyn |= deps_on(mx_lin[t].deps, sr->key[m->tj[k]]);
+    if (!(m->a = malloc(n * m->nl * sizeof *m->a)) || !(m->q = malloc(n * m->nl * sizeof *m->q)) ||
+        !(m->base = malloc(n * sizeof *m->base)) || !(m->t = malloc(n * sizeof *m->t)) ||
+        !(m->w = malloc(n * sizeof *m->w))) {
+        mxsep_free(m);
+        return -1;
+    }
+    if (mxsep_columns(m, 1) != 0) {
+        mxsep_free(m);
+        return -1;
+    }
+    return 0;
+}
+
+/* the stage's keys from theta and beta (PPMX1 from the product; kept when QSX2 is 0) */
+static void mxsep_keys(const struct mxsep *m, const double *th, double *x)
+{
+    for (size_t k = 0; k < m->nt; k++)
+        x[m->tj[k]] = th[k];
+    for (size_t l = 0; l < m->nl; l++)
+        if ((int)l != m->prod)
+            x[m->lj[l]] = m->beta[l];
+    if (m->prod >= 0 && !m->dropped[m->prod] && m->beta[m->qsx2] != 0.0)
+        x[m->lj[m->prod]] = m->beta[m->prod] / m->beta[m->qsx2];
+}
+
+/* The separable search: from the file's theta and from typical values with both signs of
+ * QSX7 QSX8 QSX9 -- the only sign the linear coefficients cannot absorb (QSX4 takes the
+ * sign of the sine's argument, QSX8 that of QSX9, QSX10 that of QSX11; QSX5 and QSX6 enter
+ * through the cosine and a square) -- on a subsample of at most 1000 points, the best
+ * continued on all points.  x: the start (the --fix keys held) on entry, the keys found on
+ * return.  Returns the subsample's size, 0 when nothing was found, -1 out of memory. */
+static long mx_separable(const mfmc_lm_problem *pr, const mfmc_lm_options *lo,
+                         const struct ctx *c, const unsigned char *h, const mf_stage_result *sr,
+                         double *x)
+{
+    static const char *const typ_key[] = {"QSX5", "QSX6", "QSX7", "QSX8", "QSX9", "QSX11"};
+    static const double typ_val[] = {0.5, 1.0, 0.5, 1.0, 0.1, 1.0};
     size_t n = c->s->n, step = n > 1000 ? (n + 999) / 1000 : 1, m = 0;
-    struct pts sub, full = *c->s;
     const struct pts *orig = c->s;
-    double best[MF_STAGE_MAX_KEYS], best_ssr = INFINITY;
-    mfmc_lm_problem sp = *pr;
+    struct pts sub;
+    struct mxsep ms;
+    mfmc_lm_problem sp;
     mfmc_lm_options so = *lo;
-    mf_stage_result tmp;
-    int found = 0;
-    (void)full;
-    unsigned char h[MF_STAGE_MAX_KEYS];
-    for (int t = 0; t < 8; t++) {
-        idx[t] = -1;
-        for (size_t j = 0; j < pr->n; j++)
-            if (!strcmp(sr->key[j], trig[t]) && sr->held[j] != 1)
-                idx[t] = (int)j;
-        if (idx[t] < 0)
-            return; /* a key held with --fix or absent: the file's start only */
-    }
-    /* only when the file's start failed: not converged, or a trigonometric key left
-     * undetermined (no gradient there) */
-    {
-        int need = sr->lm.status == MFMC_LM_NOCONV;
-        for (int t = 0; t < 8; t++)
-            need |= sr->held[idx[t]] == 2;
-        if (!need)
-            return;
-    }
-    /* the keys the file's start left undetermined are free again */
-    for (size_t j = 0; j < pr->n; j++)
-        h[j] = (unsigned char)(sr->held[j] == 1);
-    sp.held = h;
+    mfmc_lm_result lr;
+    unsigned char th_held[MF_STAGE_MAX_KEYS];
+    double best[MF_STAGE_MAX_KEYS], best_ssr = INFINITY, th[MF_STAGE_MAX_KEYS];
+    const char *th_names[MF_STAGE_MAX_KEYS];
+    long found = 0;
     memset(&sub, 0, sizeof sub);
+    memset(&sp, 0, sizeof sp);
     for (int k = 0; k < 6; k++)
         if (!(sub.in[k] = malloc(((n + step - 1) / step) * sizeof(double))))
-            goto done;
+            goto oom;
     if (!(sub.meas = malloc(((n + step - 1) / step) * sizeof(double))) ||
         !(sub.sw = malloc(((n + step - 1) / step) * sizeof(double))))
-        goto done;
+        goto oom;
     for (size_t i = 0; i < n; i += step, m++) {
         for (int k = 0; k < 6; k++)
             sub.in[k][m] = orig->in[k][i];
@@ -590,54 +822,115 @@ static void mx_multistart(mfmc_lm_problem *pr, const mfmc_lm_options *lo, struct
         sub.sw[m] = orig->sw[i];
     }
     sub.n = m;
-    c->s = &sub;
-    sp.m = m;
-    so.max_iter = 60;
-    for (int signs = 0; signs < 8; signs++) {
+    sp.resid = mxsep_resid;
+    sp.names = th_names;
+    sp.held = th_held;
+    /* the starts: 0 the file's theta, 1 and 2 typical values, QSX7 QSX8 QSX9 > 0 or < 0 */
+    for (int start = 0; start < 3; start++) {
         double xs[MF_STAGE_MAX_KEYS];
         memcpy(xs, x, sizeof xs);
-        for (int t = 0; t < 8; t++)
-            xs[idx[t]] = mag[t];
-        xs[idx[3]] *= (signs & 1) ? -1.0 : 1.0; /* QSX7 */
-        xs[idx[5]] *= (signs & 2) ? -1.0 : 1.0; /* QSX9 */
-        xs[idx[7]] *= (signs & 4) ? -1.0 : 1.0; /* QSX11 */
-        tmp = *sr;
-        mfmc_lm_solve(&sp, &so, xs, &tmp.lm);
-        /* ranked by the sum of squares: a trial that leaves a key undetermined is a point
-         * of the valley all the same (the final solve holds such keys) */
-        if (tmp.lm.status <= MFMC_LM_UNIDENTIFIABLE && tmp.lm.ssr < best_ssr) {
-            best_ssr = tmp.lm.ssr;
+        for (size_t j = 0; start > 0 && j < pr->n; j++)
+            for (size_t t = 0; !h[j] && t < sizeof typ_key / sizeof typ_key[0]; t++)
+                if (!strcmp(sr->key[j], typ_key[t]))
+                    xs[j] = typ_val[t] * (start == 2 && t == 2 ? -1.0 : 1.0);
+        if (mxsep_init(&ms, c, &sub, sr, h, xs, pr->n) < 0)
+            goto oom;
+        for (size_t k = 0; k < ms.nt; k++) {
+            th[k] = xs[ms.tj[k]];
+            th_names[k] = sr->key[ms.tj[k]];
+            th_held[k] = 0;
+        }
+        sp.n = ms.nt;
+        sp.m = sub.n;
+        sp.ud = &ms;
+        so.max_iter = 100;
+        if (ms.nl == 0) {
+            mxsep_free(&ms);
+            break; /* no free linear key: nothing to separate */
+        }
+        if (ms.nt > 0)
+            mfmc_lm_solve(&sp, &so, th, &lr);
+        else
+            lr.ssr = ssr_at(&sp, th, ms.w), lr.status = MFMC_LM_OK;
+        if (lr.status <= MFMC_LM_UNIDENTIFIABLE && lr.ssr < best_ssr &&
+            mxsep_resid(&ms, th, ms.w) == 0) {
+            best_ssr = lr.ssr;
             memcpy(best, xs, sizeof best);
-            found = 1;
+            mxsep_keys(&ms, th, best);
+            found = (long)m;
         }
+        mxsep_free(&ms);
+        if (ms.nt == 0)
+            break; /* one start is all a linear problem needs */
     }
     if (found) {
-        /* the valley is long and narrow: the best pattern walks on the subsample first */
-        so.max_iter = 600;
-        tmp = *sr;
-        mfmc_lm_solve(&sp, &so, best, &tmp.lm);
-    }
-    c->s = orig;
-    if (found) {
-        mfmc_lm_problem fp = *pr;
-        unsigned char hf[MF_STAGE_MAX_KEYS];
-        mf_stage_result t2 = *sr;
-        memcpy(hf, h, sizeof hf);
-        for (size_t j = 0; j < pr->n; j++)
-            t2.held[j] = h[j];
-        solve_held(&fp, lo, best, hf, &t2);
-        if (t2.lm.status <= MFMC_LM_NOCONV && t2.lm.ssr < sr->lm.ssr) {
-            memcpy(x, best, sizeof best);
-            memcpy(held, hf, pr->n);
-            *sr = t2;
-            snprintf(sr->note + strlen(sr->note), sizeof sr->note - strlen(sr->note),
-                     "%sthe sign patterns of QSX7/QSX9/QSX11 (8 starts on %zu points) gave "
-                     "the lower sum of squares", sr->note[0] ? "; " : "", m);
+        /* the best on every point */
+        if (mxsep_init(&ms, c, orig, sr, h, best, pr->n) < 0)
+            goto oom;
+        for (size_t k = 0; k < ms.nt; k++)
+            th[k] = best[ms.tj[k]];
+        sp.m = orig->n;
+        sp.ud = &ms;
+        so.max_iter = lo->max_iter;
+        if (ms.nt > 0) {
+            mfmc_lm_solve(&sp, &so, th, &lr);
+            if (lr.status <= MFMC_LM_UNIDENTIFIABLE && mxsep_resid(&ms, th, ms.w) == 0)
+                mxsep_keys(&ms, th, best);
         }
+        mxsep_free(&ms);
+        memcpy(x, best, sizeof best);
     }
-done:
-    c->s = orig;
     pts_free(&sub);
+    return found;
+oom:
+    pts_free(&sub);
+    return -1;
+}
+
+/* The mx stage of MF 5.2/6.x.  MX-2's terms QSX4 cos(QSX5 atan((QSX6 Fz/Fz0)^2)) sin(QSX7
+ * gamma + QSX8 atan(QSX9 Fy/Fz0)) and QSX10 atan(QSX11 Fz/Fz0) gamma cancel against the
+ * linear ones in the example tyres (QSX2 = -9.9 against QSX4 QSX7 = -10.4), and a generic
+ * file's QSX7 = QSX8 = 0 starts where the sine term has no gradient: solved directly, the
+ * stage crawls along the valley or stops in another basin (18 sd for the MF 6.2 example
+ * from PacejkaBook_Defaults).  So the separable search comes first, then every key is
+ * refined together from its solution (uncertainties and undetermined keys as for any
+ * stage); only when that fails or does not converge is the direct solve from the file's
+ * values run as well, and the lower sum of squares kept. */
+static void mx_solve(mfmc_lm_problem *pr, const mfmc_lm_options *lo, const struct ctx *c,
+                     double *x, unsigned char *held, mf_stage_result *sr)
+{
+    double xb[MF_STAGE_MAX_KEYS];
+    unsigned char hb[MF_STAGE_MAX_KEYS];
+    mf_stage_result sb = *sr;
+    long nsub;
+    memcpy(xb, x, sizeof xb);
+    memcpy(hb, held, sizeof hb);
+    nsub = mx_separable(pr, lo, c, held, sr, xb);
+    if (nsub > 0) {
+        solve_held(pr, lo, xb, hb, &sb);
+        snprintf(sb.note + strlen(sb.note), sizeof sb.note - strlen(sb.note),
+                 "%sseparable least squares first (QSX1-4, QSX10, QSX12-14, QSX2 PPMX1 "
+                 "linear; 3 starts on %ld points, the best on all), then every key",
+                 sb.note[0] ? "; " : "", nsub);
+        if (sb.lm.status < MFMC_LM_NOCONV) {
+            memcpy(x, xb, sizeof xb);
+            memcpy(held, hb, sizeof hb);
+            *sr = sb;
+            pr->held = held;
+            return;
+        }
+    }
+    solve_held(pr, lo, x, held, sr);
+    if (nsub > 0 && sb.lm.status <= MFMC_LM_NOCONV && sb.lm.ssr < sr->lm.ssr) {
+        memcpy(x, xb, sizeof xb);
+        memcpy(held, hb, sizeof hb);
+        *sr = sb;
+    } else if (nsub > 0)
+        snprintf(sr->note + strlen(sr->note), sizeof sr->note - strlen(sr->note),
+                 "%sthe separable solution (sum of squares %.6g) did not converge; the "
+                 "direct solve from the start values is kept", sr->note[0] ? "; " : "",
+                 sb.lm.ssr);
+    pr->held = held;
 }
 
 /* Run stage sd on the points selected; *p is updated with the fitted values. */
@@ -810,9 +1103,10 @@ static int run_stage(const struct stage_def *sd, const char *const *keys, const 
             return 1;
         }
     }
-    solve_held(&pr, &lo, x, held, sr);
     if (!strcmp(sd->id, "mx") && family != MFMC_FAMILY_MC)
-        mx_multistart(&pr, &lo, &c, x, held, sr);
+        mx_solve(&pr, &lo, &c, x, held, sr);
+    else
+        solve_held(&pr, &lo, x, held, sr);
     if (sd->alt) {
         /* a second start from typical values; keep the better solution */
         double xa[MF_STAGE_MAX_KEYS];
