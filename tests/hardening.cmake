@@ -54,7 +54,7 @@ endif()
 # A sub-build of this source tree with MFMC_SANITIZE=ON runs its own ctest.  Inside it
 # MFMC_SANITIZE is ON, so this block is skipped there: the sub-build cannot recurse.  The
 # -E pattern excludes the same entries once more in case a user sets the option by hand,
-# and test_fit_mf: the Magic Formula fits (tool code; 112 s plain) run over ten times
+# and test_fit_mf: the Magic Formula fits (tool code; 45 s plain) run over ten times
 # slower instrumented, and every library call they make is exercised by the other
 # instrumented tests.
 option(MFMC_TEST_SANITIZED "Add the sanitized_suite test (a full ASan+UBSan sub-build)" ON)

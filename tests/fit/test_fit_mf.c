@@ -5,7 +5,8 @@
  *  mffit 1.x  refit from the true file and from a generic one (PacejkaBook_Defaults.tir
  *             with the tyre's FNOMIN, R0, pressure): the RMS error of every channel is
  *             within 1.2x its noise, and the fitted file evaluates within the noise of the
- *             true one on every measured point (RMS of fitted - true <= 1 sd, max <= 4 sd)
+ *             true one on every measured point (RMS of fitted - true <= 1 sd, max <= 4 sd);
+ *             a key the data cannot determine is named in its stage's notes (1.6: PPMX1)
  *  mffit 2.x  speed: the MF 6.1 lateral fit (pure Fy and Mz, 3 loads x 3 cambers, 1e4
  *             points) under 10 s, at the noise
  *  mffit 3.x  robust loss: 5 % outliers of 30 sd; the linear fit is pulled off (fitted -
@@ -135,6 +136,7 @@ struct fit_row {
     const char *unchecked;  /* a channel not held to the criteria (see the row), or NULL */
     const char *exclude;    /* --exclude VAR:LO:HI, or NULL; the criteria then hold on the
                                points used */
+    const char *note;       /* "STAGE:TEXT": the notes of that stage contain TEXT, or NULL */
 };
 
 static int run_fit_row(const struct fit_row *w)
@@ -218,6 +220,18 @@ static int run_fit_row(const struct fit_row *w)
         if (sqrt(s2 / (double)n) / sd[k] > w->diff_rms_max || mx / sd[k] > w->diff_max)
             ok = 0;
     }
+    if (w->note) {
+        /* the stage named says what it held (the keys the data cannot determine) */
+        const char *colon = strchr(w->note, ':');
+        int seen = 0;
+        for (size_t s = 0; colon && s < res.nstages; s++)
+            if (strlen(res.st[s].id) == (size_t)(colon - w->note) &&
+                !strncmp(res.st[s].id, w->note, (size_t)(colon - w->note)))
+                seen |= strstr(res.st[s].note, colon + 1) != NULL;
+        printf("  %s note '%s': %s\n", w->id, w->note, seen ? "present" : "MISSING");
+        if (!seen)
+            ok = 0;
+    }
     printf("  %s fit time %.2f s CPU, %.2f s elapsed (%zu points)\n", w->id, cpu, secs, d.n);
     /* one core: the process's CPU time (the elapsed time counts other load too) */
     if (w->seconds_max > 0.0 && cpu > w->seconds_max)
@@ -246,16 +260,17 @@ static void run_rows(const struct fit_row *rows, size_t n)
 static void test_refit(void **state)
 {
     static const struct fit_row rows[] = {
-        {"mffit 1.1", "tir/MagicFormula61_Parameters.tir", 0, 0, 400, NULL, 0, 0, 1.2, 1.0, 4.0, 0, 1, NULL, NULL},
+        {"mffit 1.1", "tir/MagicFormula61_Parameters.tir", 0, 0, 400, NULL, 0, 0, 1.2, 1.0, 4.0, 0, 1, NULL, NULL, NULL},
         /* from the generic file: Mx through the separable solve of the mx stage (the
          * example's Mx is a near-cancellation of large QSX2/QSX4/QSX7 terms) */
-        {"mffit 1.2", "tir/MagicFormula61_Parameters.tir", 1, 0, 400, NULL, 0, 0, 1.2, 1.0, 4.0, 0, 1, NULL, NULL},
-        {"mffit 1.3", "tir/MagicFormula52_Parameters.tir", 0, 0, 400, NULL, 0, 0, 1.2, 1.0, 4.0, 0, 1, NULL, NULL},
-        {"mffit 1.4", "tir/MagicFormula52_Parameters.tir", 1, 0, 400, NULL, 0, 0, 1.2, 1.0, 4.0, 0, 1, NULL, NULL},
-        {"mffit 1.5", "tir/MagicFormula62_Parameters.tir", 0, 0, 100, NULL, 0, 0, 1.2, 1.0, 4.0, 0, 1, NULL, NULL},
+        {"mffit 1.2", "tir/MagicFormula61_Parameters.tir", 1, 0, 400, NULL, 0, 0, 1.2, 1.0, 4.0, 0, 1, NULL, NULL, NULL},
+        {"mffit 1.3", "tir/MagicFormula52_Parameters.tir", 0, 0, 400, NULL, 0, 0, 1.2, 1.0, 4.0, 0, 1, NULL, NULL, NULL},
+        {"mffit 1.4", "tir/MagicFormula52_Parameters.tir", 1, 0, 400, NULL, 0, 0, 1.2, 1.0, 4.0, 0, 1, NULL, NULL, NULL},
+        {"mffit 1.5", "tir/MagicFormula62_Parameters.tir", 0, 0, 100, NULL, 0, 0, 1.2, 1.0, 4.0, 0, 1, NULL, NULL, NULL},
         /* MF 6.2 from the generic file, Mx included: the separable solve of the mx stage
-         * (QSX1-4, QSX10 and QSX2 PPMX1 linear) reaches the noise on these 2500 points */
-        {"mffit 1.6", "tir/MagicFormula62_Parameters.tir", 1, 0, 100, NULL, 0, 0, 1.2, 1.0, 4.0, 0, 1, NULL, NULL},
+         * (QSX1-4, QSX10 and QSX2 PPMX1 linear) reaches the noise on these 2500 points;
+         * PPMX1 (no camber at the other pressures) is held and named */
+        {"mffit 1.6", "tir/MagicFormula62_Parameters.tir", 1, 0, 100, NULL, 0, 0, 1.2, 1.0, 4.0, 0, 1, NULL, NULL, "mx:PPMX1 not determined by these data"},
     };
     (void)state;
     run_rows(rows, sizeof rows / sizeof rows[0]);
@@ -265,11 +280,11 @@ static void test_motorcycle(void **state)
 {
     static const struct fit_row rows[] = {
         /* the motorcycle form, improved model, lean 0 ... 50 deg at 3 loads */
-        {"mffit 8.1", "data:rear_180_55_ZR17.tir", 0, 0, 150, NULL, 0, 0, 1.2, 1.0, 4.0, 0, 1, NULL, NULL},
-        {"mffit 8.2", "data:rear_180_55_ZR17.tir", 2, 0, 150, NULL, 0, 0, 1.2, 1.0, 4.0, 0, 1, NULL, NULL},
+        {"mffit 8.1", "data:rear_180_55_ZR17.tir", 0, 0, 150, NULL, 0, 0, 1.2, 1.0, 4.0, 0, 1, NULL, NULL, NULL},
+        {"mffit 8.2", "data:rear_180_55_ZR17.tir", 2, 0, 150, NULL, 0, 0, 1.2, 1.0, 4.0, 0, 1, NULL, NULL, NULL},
         /* without the 45-50 deg points the thesis distrusts (stick-slip) */
-        {"mffit 8.3", "data:rear_180_55_ZR17.tir", 2, 0, 150, NULL, 0, 0, 1.2, 1.0, 4.0, 0, 1, NULL, "gamma:45:51"},
-        {"mffit 8.4", "data:front_120_70_ZR17.tir", 0, 0, 150, NULL, 0, 0, 1.2, 1.0, 4.0, 0, 1, NULL, NULL},
+        {"mffit 8.3", "data:rear_180_55_ZR17.tir", 2, 0, 150, NULL, 0, 0, 1.2, 1.0, 4.0, 0, 1, NULL, "gamma:45:51", NULL},
+        {"mffit 8.4", "data:front_120_70_ZR17.tir", 0, 0, 150, NULL, 0, 0, 1.2, 1.0, 4.0, 0, 1, NULL, NULL, NULL},
     };
     (void)state;
     run_rows(rows, sizeof rows / sizeof rows[0]);
@@ -279,7 +294,7 @@ static void test_speed(void **state)
 {
     static const struct fit_row rows[] = {
         /* 9 alpha sweeps of 1111 points = 9999 points; pure Fy and Mz stages */
-        {"mffit 2.1", "tir/MagicFormula61_Parameters.tir", 1, 1, 1111, "fy,mz", 0, 0, 1.2, 1.0, 4.0, 10.0, 1, NULL, NULL},
+        {"mffit 2.1", "tir/MagicFormula61_Parameters.tir", 1, 1, 1111, "fy,mz", 0, 0, 1.2, 1.0, 4.0, 10.0, 1, NULL, NULL, NULL},
     };
     (void)state;
     run_rows(rows, sizeof rows / sizeof rows[0]);
@@ -289,9 +304,9 @@ static void test_robust(void **state)
 {
     static const struct fit_row rows[] = {
         /* the control: a least-squares fit is pulled off by 2 % outliers of 30 sd */
-        {"mffit 3.1", "tir/MagicFormula61_Parameters.tir", 0, 1, 400, "fy,mz", MF_LOSS_LINEAR, 0.05, 1.2, 0.15, 1.0, 0, 0, NULL, NULL},
-        {"mffit 3.2", "tir/MagicFormula61_Parameters.tir", 0, 1, 400, "fy,mz", MF_LOSS_HUBER, 0.05, 1.2, 0.15, 1.0, 0, 1, NULL, NULL},
-        {"mffit 3.3", "tir/MagicFormula61_Parameters.tir", 0, 1, 400, "fy,mz", MF_LOSS_SOFT_L1, 0.05, 1.2, 0.15, 1.0, 0, 1, NULL, NULL},
+        {"mffit 3.1", "tir/MagicFormula61_Parameters.tir", 0, 1, 400, "fy,mz", MF_LOSS_LINEAR, 0.05, 1.2, 0.15, 1.0, 0, 0, NULL, NULL, NULL},
+        {"mffit 3.2", "tir/MagicFormula61_Parameters.tir", 0, 1, 400, "fy,mz", MF_LOSS_HUBER, 0.05, 1.2, 0.15, 1.0, 0, 1, NULL, NULL, NULL},
+        {"mffit 3.3", "tir/MagicFormula61_Parameters.tir", 0, 1, 400, "fy,mz", MF_LOSS_SOFT_L1, 0.05, 1.2, 0.15, 1.0, 0, 1, NULL, NULL, NULL},
     };
     (void)state;
     run_rows(rows, sizeof rows / sizeof rows[0]);

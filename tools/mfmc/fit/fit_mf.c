@@ -106,8 +106,9 @@ static const struct stage_def stages[] = {
      * slope Br and the trail at alpha_eq (book 4.E75-4.E78) beyond what the alpha sweeps do */
     {"mz_all", "mz", "Mz, all keys of the mz stages together, every sweep", MF_V_MZ,
      MF_SW_LAT | MF_SW_LONG | MF_SW_COMB, 0, 0, 0, {NULL}, NULL, 2},
-    /* Mx (MX-2): first the terms linear in the keys, then the whole TNO form; QSX12-14
-     * (the alternative form, MX-3) only when the start file uses them */
+    /* Mx (MX-2): first the terms linear in the keys, then the whole TNO form (by separable
+     * least squares first, mx_solve); QSX12-14 (the alternative form, MX-3) only when the
+     * start file uses them */
     {"mx_linear", "mx", "overturning moment Mx, linear terms", MF_V_MX,
      MF_SW_LAT | MF_SW_LONG | MF_SW_COMB, 0, 0, 0,
      {"QSX1", "QSX2", "QSX3", "QSX12", "QSX13", "QSX14", "PPMX1"}, NULL, 0},
@@ -698,8 +699,8 @@ static void mxsep_free(struct mxsep *m)
     m->a = m->q = m->base = m->t = m->w = NULL;
 }
 
-/* set up the separable problem of the stage's keys x on the points s; -1 out of memory,
- * 1 nothing separable (no free linear key) */
+/* set up the separable problem of the stage's keys x on the points s; -1 out of memory or
+ * the columns cannot be evaluated, 1 nothing separable (no free linear key) */
 static int mxsep_init(struct mxsep *m, const struct ctx *c, const struct pts *s,
                       const mf_stage_result *sr, const unsigned char *held, const double *x,
                       size_t nkeys)
@@ -789,7 +790,8 @@ static void mxsep_keys(const struct mxsep *m, const double *th, double *x)
  * sign of the sine's argument, QSX8 that of QSX9, QSX10 that of QSX11; QSX5 and QSX6 enter
  * through the cosine and a square) -- on a subsample of at most 1000 points, the best
  * continued on all points.  x: the start (the --fix keys held) on entry, the keys found on
- * return.  Returns the subsample's size, 0 when nothing was found, -1 out of memory. */
+ * return.  Returns the subsample's size, 0 when nothing was found, -1 out of memory or
+ * not evaluable (the caller then solves directly). */
 static long mx_separable(const mfmc_lm_problem *pr, const mfmc_lm_options *lo,
                          const struct ctx *c, const unsigned char *h, const mf_stage_result *sr,
                          double *x)
@@ -805,6 +807,7 @@ static long mx_separable(const mfmc_lm_problem *pr, const mfmc_lm_options *lo,
     mfmc_lm_result lr;
     unsigned char th_held[MF_STAGE_MAX_KEYS];
     double best[MF_STAGE_MAX_KEYS], best_ssr = INFINITY, th[MF_STAGE_MAX_KEYS];
+    double th_lo[MF_STAGE_MAX_KEYS], th_hi[MF_STAGE_MAX_KEYS];
     const char *th_names[MF_STAGE_MAX_KEYS];
     long found = 0;
     memset(&sub, 0, sizeof sub);
@@ -825,6 +828,8 @@ static long mx_separable(const mfmc_lm_problem *pr, const mfmc_lm_options *lo,
     sp.resid = mxsep_resid;
     sp.names = th_names;
     sp.held = th_held;
+    sp.lower = th_lo;
+    sp.upper = th_hi;
     /* the starts: 0 the file's theta, 1 and 2 typical values, QSX7 QSX8 QSX9 > 0 or < 0 */
     for (int start = 0; start < 3; start++) {
         double xs[MF_STAGE_MAX_KEYS];
@@ -839,6 +844,8 @@ static long mx_separable(const mfmc_lm_problem *pr, const mfmc_lm_options *lo,
             th[k] = xs[ms.tj[k]];
             th_names[k] = sr->key[ms.tj[k]];
             th_held[k] = 0;
+            th_lo[k] = pr->lower[ms.tj[k]];
+            th_hi[k] = pr->upper[ms.tj[k]];
         }
         sp.n = ms.nt;
         sp.m = sub.n;

@@ -75,10 +75,9 @@ int mf_demo_step(const char *truth_tir, const char *generic_tir, const char *out
     memset(&fopt, 0, sizeof fopt);
     fopt.estimate = 1;
     fopt.ranges_to_data = 1;
-    /* Mx: the example's overturning moment is a near-cancellation of large QSX2, QSX4 and
-     * QSX7 terms; from the generic QSX4-11 the mx stage's sign-pattern search finds it in
-     * about half a minute (fit-mf runs it), left out here to keep the demo short */
-    fopt.stages = "fy,fx,comb,mz,my";
+    /* every stage; Mx (the example's is a near-cancellation of large QSX2, QSX4 and QSX7
+     * terms) through the mx stage's separable solve */
+    fopt.stages = NULL;
     printf("true tyre %s (MF 6.1), start %s with its FNOMIN, R0, pressure, speed;\n"
            "%s: %d sweeps' programme, noise sd Fx, Fy %.4g N, Mz %.4g N m, My %.4g N m,\n"
            "load fluctuation 2 %%\n\n", truth_tir, generic_tir, data, 25, sd[0], sd[2], sd[4]);
@@ -114,10 +113,9 @@ int mf_demo_step(const char *truth_tir, const char *generic_tir, const char *out
             continue;
         for (size_t i = 0; i < d.n; i++)
             s2 += (res->model[k][i] - truth[k][i]) * (res->model[k][i] - truth[k][i]);
-        printf("  %-3s %8zu %12.5g %12.5g %10.3f %16.3f%s\n", mf_var_name(MF_V_FIRST_OUT + k),
+        printf("  %-3s %8zu %12.5g %12.5g %10.3f %16.3f\n", mf_var_name(MF_V_FIRST_OUT + k),
                res->nrms[k], res->rms[k], sd[k], res->rms[k] / sd[k],
-               sqrt(s2 / (double)d.n) / sd[k],
-               k == MF_V_MX - MF_V_FIRST_OUT ? "   (not fitted: the generic file's Mx)" : "");
+               sqrt(s2 / (double)d.n) / sd[k]);
     }
     printf("\n  coefficient checks: %s\n  fit %.2f s; fitted file %s (read back and checked), "
            "report %s\n", res->checks[0] ? res->checks : "all pass", res->seconds, out, rep);
