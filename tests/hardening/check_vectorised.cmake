@@ -7,12 +7,14 @@
 # results stayed right).  Then the x86-64-v3 scalar entries (src/core/mf6_scalar_v3.c),
 # where built: the curves of one point must run as AVX2 vector code (packed divisions on
 # ymm), which is what makes that build faster than the baseline one.  The motorcycle form's
-# batch kernel (src/core/mc_batch.c) is held to the same two rules as mf6_batch.c.
+# batch kernel (src/core/mc_batch.c) is held to the same two rules as mf6_batch.c, and its
+# x86-64-v3 scalar entries (src/core/mc_scalar_v3.c) to the rule of mf6_scalar_v3.c.
 # -D OBJDUMP, -D OBJS (the core's objects, separated by '|').
 string(REPLACE "|" ";" objs "${OBJS}")
 set(obj "")
 set(obj_v3 "")
 set(obj_mc "")
+set(obj_mc_v3 "")
 foreach(o ${objs})
   if(o MATCHES "mf6_batch\\.c\\.o(bj)?$")
     set(obj ${o})
@@ -20,11 +22,13 @@ foreach(o ${objs})
     set(obj_v3 ${o})
   elseif(o MATCHES "mc_batch\\.c\\.o(bj)?$")
     set(obj_mc ${o})
+  elseif(o MATCHES "mc_scalar_v3\\.c\\.o(bj)?$")
+    set(obj_mc_v3 ${o})
   endif()
 endforeach()
-if(NOT obj OR NOT obj_v3 OR NOT obj_mc)
-  message(FATAL_ERROR "the objects of mf6_batch.c, mf6_scalar_v3.c and mc_batch.c are not "
-                      "among ${OBJS}")
+if(NOT obj OR NOT obj_v3 OR NOT obj_mc OR NOT obj_mc_v3)
+  message(FATAL_ERROR "the objects of mf6_batch.c, mf6_scalar_v3.c, mc_batch.c and "
+                      "mc_scalar_v3.c are not among ${OBJS}")
 endif()
 # The disassembly of object file o into variable out.
 function(disassemble o out)
@@ -95,4 +99,18 @@ elseif(n_ymm_mc EQUAL 0 OR n_zmm_mc EQUAL 0)
 endif()
 if(NOT n_calls_mc EQUAL 0)
   message(FATAL_ERROR "the motorcycle batch kernel calls out of line:${calls_mc}")
+endif()
+
+# The motorcycle form's x86-64-v3 scalar entries: the rounds of one point (mc_curves in
+# src/core/mf_mc.c) must run as AVX2 vector code, where the copy is built.
+disassemble(${obj_mc_v3} asm_mc_v3)
+if(asm_mc MATCHES "<mc_block_avx2>:")
+  count_packed_divisions("${asm_mc_v3}" ymm n_ymm_mc_v3)
+  message("mc_scalar_v3.c: ${n_ymm_mc_v3} packed divisions on ymm (AVX2)")
+  if(n_ymm_mc_v3 EQUAL 0)
+    message(FATAL_ERROR "the rounds of the motorcycle x86-64-v3 scalar entries are not "
+                        "vectorised")
+  endif()
+else()
+  message("mc_scalar_v3.c: no x86-64-v3 copy in this build (compiler, target or -march)")
 endif()
