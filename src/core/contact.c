@@ -27,14 +27,22 @@ static void ellipse_lowest_point(double a, double b, double s, double c, double 
 }
 
 double mfmc_contact_lowest_point(const mfmc_geometry *g, int improved, double s, double co,
-                                 double *ua, double *va)
+                                 double *ua, double *va, double *rc)
 {
     if (improved) {
-        ellipse_lowest_point(g->a, g->b, s, co, ua, va);
+        double a = g->a, b = g->b, n = sqrt(a * a * s * s + b * b * co * co);
+        /* ellipse_lowest_point's operations, its n shared with the radius of curvature of
+         * the ellipse at A, a^2 b^2 / n^3 */
+        *ua = -a * a * s / n;
+        *va = -b * b * co / n;
+        if (rc)
+            *rc = a * a * (b * b) / (n * n * n);
         return g->r0 - g->b;
     }
     *ua = -g->rt * s;
     *va = -g->rt * co;
+    if (rc)
+        *rc = g->rt;
     return g->r0 - g->rt;
 }
 

@@ -93,7 +93,7 @@ typedef struct road_state {
  * circle), 0 (the thin disc). */
 static int evaluate(const road_problem *pb, double x, double y, road_state *st)
 {
-    double cr[3], ua, va, d, kk, dz;
+    double m[3], cr[3], cm, icm, sm, ua, va, d, kk, dz, vd, sc;
     const mfmc_road_point *p = &st->p;
     int jj;
     (void)mfmc_road_eval(pb->road, x, y, &st->p); /* x, y are finite here */
@@ -102,44 +102,62 @@ static int evaluate(const road_problem *pb, double x, double y, road_state *st)
     st->n[0] = p->nx;
     st->n[1] = p->ny;
     st->n[2] = p->nz;
-    cross3(pb->e, st->n, cr);
-    st->c = sqrt(dot3(cr, cr));
+    /* the frame from m = (-zx, -zy, 1) = n |m|: xw = e x m / |e x m| and, for the ellipse,
+     * the lowest point (its (ua, va) depend only on the ratio s : c) do not depend on the
+     * normal's length, so they need not wait for its square root and division */
+    m[0] = -p->dzdx;
+    m[1] = -p->dzdy;
+    m[2] = 1.0;
+    cross3(pb->e, m, cr);
+    cm = sqrt(dot3(cr, cr));
+    sm = dot3(pb->e, m);
+    st->c = cm * p->nz;
     if (!(st->c > 1e-9))
         return 0;
-    st->s = dot3(pb->e, st->n);
-    st->xw[0] = cr[0] / st->c;
-    st->xw[1] = cr[1] / st->c;
-    st->xw[2] = cr[2] / st->c;
+    st->s = sm * p->nz;
+    icm = 1.0 / cm;
+    st->xw[0] = cr[0] * icm;
+    st->xw[1] = cr[1] * icm;
+    st->xw[2] = cr[2] * icm;
     cross3(st->xw, pb->e, st->zc);
-    d = mfmc_contact_lowest_point(pb->g, pb->improved, st->s, st->c, &ua, &va);
+    if (pb->improved) {
+        /* the radius of curvature for the unnormalised (s, c) = |m| (s, c) is the true one
+         * over |m|^3 = 1 / nz^3 */
+        d = mfmc_contact_lowest_point(pb->g, 1, sm, cm, &ua, &va, &kk);
+        kk /= p->nz * p->nz * p->nz;
+    } else {
+        d = mfmc_contact_lowest_point(pb->g, 0, st->s, st->c, &ua, &va, &kk);
+    }
     st->a[0] = pb->o[0] + (va - d) * st->zc[0] + ua * pb->e[0];
     st->a[1] = pb->o[1] + (va - d) * st->zc[1] + ua * pb->e[1];
     st->a[2] = pb->o[2] + (va - d) * st->zc[2] + ua * pb->e[2];
     dz = st->a[2] - p->z;
     st->r[0] = st->a[0] - x + dz * p->dzdx;
     st->r[1] = st->a[1] - y + dz * p->dzdy;
-    if (pb->improved) {
-        double a2 = pb->g->a * pb->g->a, b2 = pb->g->b * pb->g->b;
-        double nn = sqrt(a2 * st->s * st->s + b2 * st->c * st->c);
-        kk = a2 * b2 / (nn * nn * nn);
-    } else {
-        kk = pb->g->rt;
-    }
-    for (jj = 0; jj < 2; jj++) {
-        double hx = jj == 0 ? p->dzdxx : p->dzdxy, hy = jj == 0 ? p->dzdxy : p->dzdyy;
-        double gj = jj == 0 ? p->dzdx : p->dzdy;
-        double gh = p->dzdx * hx + p->dzdy * hy, dn[3], da[3], ds, dzc;
-        int i;
-        dn[0] = -p->nz * hx - p->nz * p->nz * gh * st->n[0];
-        dn[1] = -p->nz * hy - p->nz * p->nz * gh * st->n[1];
-        dn[2] = -p->nz * p->nz * gh * st->n[2];
-        ds = dot3(pb->e, dn);
-        dzc = dot3(st->zc, dn);
-        for (i = 0; i < 3; i++)
-            da[i] = kk * ds * (st->s / st->c) * st->zc[i] - kk * ds * pb->e[i] +
-                    (va - d) * (dn[i] - ds * pb->e[i] - dzc * st->zc[i]) / st->c;
-        st->j[0][jj] = da[0] - (jj == 0 ? 1.0 : 0.0) + (da[2] - gj) * p->dzdx + dz * hx;
-        st->j[1][jj] = da[1] - (jj == 1 ? 1.0 : 0.0) + (da[2] - gj) * p->dzdy + dz * hy;
+    /* the Jacobian only steers the iteration (the solution is where R = 0): its factors
+     * 1 / c are taken once */
+    vd = (va - d) / st->c;
+    sc = sm * icm;
+    {
+        double nz2 = p->nz * p->nz;
+        for (jj = 0; jj < 2; jj++) {
+            double hx = jj == 0 ? p->dzdxx : p->dzdxy, hy = jj == 0 ? p->dzdxy : p->dzdyy;
+            double gj = jj == 0 ? p->dzdx : p->dzdy;
+            double gh = p->dzdx * hx + p->dzdy * hy, dn[3], da[3], ds, dzc, k1, k2;
+            int i;
+            dn[0] = -p->nz * hx - nz2 * gh * st->n[0];
+            dn[1] = -p->nz * hy - nz2 * gh * st->n[1];
+            dn[2] = -nz2 * gh * st->n[2];
+            ds = dot3(pb->e, dn);
+            dzc = dot3(st->zc, dn);
+            k2 = kk * ds;
+            k1 = k2 * sc;
+            for (i = 0; i < 3; i++)
+                da[i] = k1 * st->zc[i] - k2 * pb->e[i] +
+                        vd * (dn[i] - ds * pb->e[i] - dzc * st->zc[i]);
+            st->j[0][jj] = da[0] - (jj == 0 ? 1.0 : 0.0) + (da[2] - gj) * p->dzdx + dz * hx;
+            st->j[1][jj] = da[1] - (jj == 1 ? 1.0 : 0.0) + (da[2] - gj) * p->dzdy + dz * hy;
+        }
     }
     return 1;
 }
@@ -151,11 +169,12 @@ static double norm2(const double r[2]) { return sqrt(r[0] * r[0] + r[1] * r[1]);
 static double newton_step(double j00, double j01, double j10, double j11, const double r[2],
                           double lmax, double *dx, double *dy)
 {
-    double det = j00 * j11 - j01 * j10, len;
+    double det = j00 * j11 - j01 * j10, len, id;
     if (!(fabs(det) > 1e-14))
         return -1.0;
-    *dx = -(j11 * r[0] - j01 * r[1]) / det;
-    *dy = -(-j10 * r[0] + j00 * r[1]) / det;
+    id = 1.0 / det;
+    *dx = -(j11 * r[0] - j01 * r[1]) * id;
+    *dy = -(-j10 * r[0] + j00 * r[1]) * id;
     len = sqrt(*dx * *dx + *dy * *dy);
     if (len > lmax) {
         *dx *= lmax / len;
@@ -288,17 +307,38 @@ static double penetration(const road_state *st)
     return dot3(st->n, d);
 }
 
+/* A point's rotation about the spin axis through O (Rodrigues' formula): its offset
+ * v = a - O, e x v and e.v, computed once for all the angles it is rotated by. */
+typedef struct axis_rotation {
+    double v[3], exv[3], ev;
+} axis_rotation;
+
+static void rotation_prepare(const road_problem *pb, const double a[3], axis_rotation *r)
+{
+    int i;
+    for (i = 0; i < 3; i++)
+        r->v[i] = a[i] - pb->o[i];
+    r->ev = dot3(pb->e, r->v);
+    cross3(pb->e, r->v, r->exv);
+}
+
+/* The prepared point rotated by the angle of cosine c and sine s. */
+static void rotation_apply(const road_problem *pb, const axis_rotation *r, double c, double s,
+                           double q[3])
+{
+    int i;
+    for (i = 0; i < 3; i++)
+        q[i] = pb->o[i] + r->v[i] * c + r->exv[i] * s + pb->e[i] * r->ev * (1.0 - c);
+}
+
 /* The contour point A rotated about the spin axis through O by the angle of cosine c and
- * sine s (Rodrigues' formula). */
+ * sine s. */
 static void rotate_about_axis(const road_problem *pb, const double a[3], double c, double s,
                               double q[3])
 {
-    double v[3] = {a[0] - pb->o[0], a[1] - pb->o[1], a[2] - pb->o[2]}, exv[3];
-    double ev = dot3(pb->e, v);
-    int i;
-    cross3(pb->e, v, exv);
-    for (i = 0; i < 3; i++)
-        q[i] = pb->o[i] + v[i] * c + exv[i] * s + pb->e[i] * ev * (1.0 - c);
+    axis_rotation r;
+    rotation_prepare(pb, a, &r);
+    rotation_apply(pb, &r, c, s, q);
 }
 
 /* The contour points around the wheel that are compared with the road: angles about the
@@ -322,10 +362,12 @@ static int deeper_angle(const road_problem *pb, const road_state *st, double rho
                         double *angle, double *tried, int ntried)
 {
     double best = -HUGE_VAL, q[GUARD_N][3], r2 = 0.0, zmax;
+    axis_rotation rot;
     int k, found = 0, m;
+    rotation_prepare(pb, st->a, &rot);
     for (k = 0; k < GUARD_N; k++) {
         double dx, dy;
-        rotate_about_axis(pb, st->a, guard_cos[k], guard_sin[k], q[k]);
+        rotation_apply(pb, &rot, guard_cos[k], guard_sin[k], q[k]);
         dx = q[k][0] - st->a[0];
         dy = q[k][1] - st->a[1];
         r2 = dx * dx + dy * dy > r2 ? dx * dx + dy * dy : r2;
@@ -548,7 +590,7 @@ static int restart(const road_problem *pb, const road_state *st, double th, road
         rotate_about_axis(pb, st->a, cos(th), sin(th), q);
         return newton(pb, q[0], q[1], alt, iters) >= 0;
     }
-    f.d = mfmc_contact_lowest_point(pb->g, pb->improved, st->s, st->c, &ua, &va);
+    f.d = mfmc_contact_lowest_point(pb->g, pb->improved, st->s, st->c, &ua, &va, NULL);
     for (i = 0; i < 3; i++) {
         f.w1[i] = st->xw[i];
         f.w2[i] = -st->zc[i];
@@ -601,7 +643,7 @@ static int find_contact(mfmc_tyre *t, const mfmc_road *road, const mfmc_options 
         double cz = sqrt(pb.e[0] * pb.e[0] + pb.e[1] * pb.e[1]), x0 = pb.o[0], y0 = pb.o[1];
         if (cz > 1e-9) {
             double ua, va, d = mfmc_contact_lowest_point(pb.g, pb.improved, pb.e[2], cz, &ua,
-                                                         &va);
+                                                         &va, NULL);
             /* zc = (z - (e.z) e) / |e x z|: its x, y components */
             double zx = -pb.e[2] * pb.e[0] / cz, zy = -pb.e[2] * pb.e[1] / cz;
             x0 += (va - d) * zx + ua * pb.e[0];

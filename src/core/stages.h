@@ -55,10 +55,12 @@ double mfmc_contact_free_height(const mfmc_geometry *g, int improved, double gam
                                 mfmc_contact *c);
 /* The lowest point A of the contour towards a road plane at camber sin s, cos co: (ua, va)
  * in the contour frame (6.6-6.8; the circle: straight below the crown centre); returns the
- * distance from O to the contour centre along -zc (R0 - b, R0 - rt).  road_contact.c uses
- * it for the tangent plane of an uneven road. */
+ * distance from O to the contour centre along -zc (R0 - b, R0 - rt).  *rc (unless NULL):
+ * the cross-section's radius of curvature at A, a^2 b^2 / (a^2 s^2 + b^2 co^2)^(3/2) for
+ * the ellipse, rt for the circle.  road_contact.c uses it for the tangent plane of an
+ * uneven road and the Jacobian of its iteration. */
 double mfmc_contact_lowest_point(const mfmc_geometry *g, int improved, double s, double co,
-                                 double *ua, double *va);
+                                 double *ua, double *va, double *rc);
 /* The contact routine for a wheel-centre height h (4.1-4.2, 6.2-6.9). */
 void mfmc_contact_from_height(const mfmc_geometry *g, int improved, double gamma, double h,
                               mfmc_contact *c);
