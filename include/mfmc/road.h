@@ -145,6 +145,30 @@ MFMC_API void mfmc_road_free(mfmc_road **road);
  */
 MFMC_API int mfmc_road_eval(const mfmc_road *road, double x, double y, mfmc_road_point *out);
 
+/*
+ * A cache for evaluating a road many times near one place (mfmc_road_eval_cached; the
+ * contact routine's iterations): the smooth OpenCRG grid cell of the last call, as the
+ * polynomials of its cubic Hermite patch (208 bytes, the caller's memory; the road stays
+ * read-only).  Its members are private.  Zero it before the first use (= {0}, memset);
+ * one cache per thread.
+ */
+typedef struct mfmc_road_cache {
+    size_t cell_u, cell_v; /* the cell's indices + 1; 0: empty */
+    double coef[24];
+} mfmc_road_cache;
+
+/*
+ * mfmc_road_eval through a cache: inside a smooth OpenCRG grid on a straight reference line
+ * with uniform long sections (its interior cells, nodes on all sides) the cell's 16
+ * polynomial coefficients are computed when the point enters it and then evaluated by
+ * Horner's rule, about half the work of mfmc_road_eval for a point in the same cell; the
+ * values agree with mfmc_road_eval's to rounding (a few 1e-16 relative; rows road 8.x).
+ * Elsewhere, and for every other road, it is mfmc_road_eval.  Same returns; cache NULL:
+ * MFMC_EINVAL.
+ */
+MFMC_API int mfmc_road_eval_cached(const mfmc_road *road, double x, double y,
+                                   mfmc_road_cache *cache, mfmc_road_point *out);
+
 /* The height alone at (x, y) (cheaper than mfmc_road_eval): MFMC_OK, MFMC_EINVAL or
  * MFMC_EDOMAIN as mfmc_road_eval; Outside the data the border height continues. */
 MFMC_API int mfmc_road_height(const mfmc_road *road, double x, double y, double *z);

@@ -38,6 +38,7 @@
 
 #include "mfmc/road.h"
 #include "stages.h"
+#include "vmath.h"
 
 #define ROAD_NEWTON_MAX 40 /* iterations of the contour-parameter restart */
 #define ROAD_FD_MAX 15 /* iterations of the difference-Jacobian fallback: where it is needed
@@ -68,6 +69,7 @@ typedef struct road_problem {
     const mfmc_geometry *g;
     int improved;
     double o[3], e[3];
+    mfmc_road_cache *cache; /* the grid cell of the last evaluation */
 } road_problem;
 
 typedef struct road_state {
@@ -96,7 +98,9 @@ static int evaluate(const road_problem *pb, double x, double y, road_state *st)
     double m[3], cr[3], cm, icm, sm, ua, va, d, kk, dz, vd, sc;
     const mfmc_road_point *p = &st->p;
     int jj;
-    (void)mfmc_road_eval(pb->road, x, y, &st->p); /* x, y are finite here */
+    /* x, y are finite here; successive evaluations mostly stay in one grid cell, whose
+     * polynomials the cache keeps */
+    (void)mfmc_road_eval_cached(pb->road, x, y, pb->cache, &st->p);
     st->x = x;
     st->y = y;
     st->n[0] = p->nx;
@@ -122,9 +126,10 @@ static int evaluate(const road_problem *pb, double x, double y, road_state *st)
     cross3(st->xw, pb->e, st->zc);
     if (pb->improved) {
         /* the radius of curvature for the unnormalised (s, c) = |m| (s, c) is the true one
-         * over |m|^3 = 1 / nz^3 */
+         * over |m|^3 */
+        double lm = sqrt(1.0 + p->dzdx * p->dzdx + p->dzdy * p->dzdy);
         d = mfmc_contact_lowest_point(pb->g, 1, sm, cm, &ua, &va, &kk);
-        kk /= p->nz * p->nz * p->nz;
+        kk *= lm * lm * lm;
     } else {
         d = mfmc_contact_lowest_point(pb->g, 0, st->s, st->c, &ua, &va, &kk);
     }
@@ -169,14 +174,15 @@ static double norm2(const double r[2]) { return sqrt(r[0] * r[0] + r[1] * r[1]);
 static double newton_step(double j00, double j01, double j10, double j11, const double r[2],
                           double lmax, double *dx, double *dy)
 {
-    double det = j00 * j11 - j01 * j10, len, id;
+    double det = j00 * j11 - j01 * j10, len, id, l2;
     if (!(fabs(det) > 1e-14))
         return -1.0;
     id = 1.0 / det;
     *dx = -(j11 * r[0] - j01 * r[1]) * id;
     *dy = -(-j10 * r[0] + j00 * r[1]) * id;
-    len = sqrt(*dx * *dx + *dy * *dy);
-    if (len > lmax) {
+    l2 = *dx * *dx + *dy * *dy;
+    len = sqrt(l2);
+    if (l2 > lmax * lmax) { /* (the next point need not wait for the square root) */
         *dx *= lmax / len;
         *dy *= lmax / len;
     }
@@ -626,9 +632,12 @@ static int find_contact(mfmc_tyre *t, const mfmc_road *road, const mfmc_options 
 {
     road_problem pb;
     road_state st;
+    mfmc_road_cache cache;
     double yw[3];
     int conv, iters = 0, restarts, flags = 0, i;
 
+    memset(&cache, 0, sizeof cache);
+    pb.cache = &cache;
     pb.road = road;
     pb.g = s->model == MFMC_MODEL_STANDARD ? &t->g_std : &t->g;
     pb.improved = s->model == MFMC_MODEL_IMPROVED;
@@ -708,7 +717,7 @@ static int find_contact(mfmc_tyre *t, const mfmc_road *road, const mfmc_options 
         double d[3] = {pb.o[0] - st.x, pb.o[1] - st.y, pb.o[2] - st.p.z};
         c->h = dot3(st.n, d);
     }
-    c->gamma = atan2(st.s, st.c);
+    c->gamma = vm_atan(st.s / st.c); /* = atan2(s, c): c > 1e-9 (evaluate) */
     c->vx = dot3(in->velocity, st.xw);
     c->vy = dot3(in->velocity, yw);
     c->dhdt = dot3(in->velocity, st.n);

@@ -999,6 +999,110 @@ static int smooth_inner(const mfmc_road_grid *g, double fu, double fv, double v,
     return 0;
 }
 
+/* The Catmull-Rom form of the smooth weights (hermite_values): sum_k w_k(t) z[k] over the
+ * nodes j-1 .. j+2 as sum_i p[i] t^i. */
+static inline void catmull_rom(double z0, double z1, double z2, double z3, double p[4])
+{
+    p[0] = z1;
+    p[1] = 0.5 * (z2 - z0);
+    p[2] = z0 - 2.5 * z1 + 2.0 * z2 - 0.5 * z3;
+    p[3] = 0.5 * (z3 - z0) + 1.5 * (z1 - z2);
+}
+
+/* The cache's polynomials (mfmc_road_cache.coef): the height sum c[4 i + j] tu^i tv^j
+ * over the cell's coordinates tu, tv in [0, 1), then the reference-line height and the
+ * banking as sums of tu^i. */
+#define CACHE_REFZ 16
+#define CACHE_BANK 20
+
+/* The polynomials of cell (ju, jv) (nodes ju-1 .. ju+2, jv-1 .. jv+2 all inside). */
+static void cache_build(const mfmc_road_grid *g, size_t ju, size_t jv, mfmc_road_cache *pc)
+{
+    double y[4][4], *c = pc->coef;
+    const float *zr = g->z + (ju - 1) * g->nv + (jv - 1);
+    size_t a, j;
+    for (a = 0; a < 4; a++, zr += g->nv)
+        catmull_rom((double)zr[0], (double)zr[1], (double)zr[2], (double)zr[3], y[a]);
+    for (j = 0; j < 4; j++) {
+        double p[4];
+        catmull_rom(y[0][j], y[1][j], y[2][j], y[3][j], p);
+        for (a = 0; a < 4; a++)
+            c[4 * a + j] = p[a];
+    }
+    if (g->refz)
+        catmull_rom(g->refz[ju - 1], g->refz[ju], g->refz[ju + 1], g->refz[ju + 2],
+                    c + CACHE_REFZ);
+    else
+        c[CACHE_REFZ] = c[CACHE_REFZ + 1] = c[CACHE_REFZ + 2] = c[CACHE_REFZ + 3] = 0.0;
+    if (g->bank) {
+        catmull_rom(g->bank[ju - 1], g->bank[ju], g->bank[ju + 1], g->bank[ju + 2],
+                    c + CACHE_BANK);
+    } else {
+        c[CACHE_BANK] = g->bank_const;
+        c[CACHE_BANK + 1] = c[CACHE_BANK + 2] = c[CACHE_BANK + 3] = 0.0;
+    }
+    pc->cell_u = ju + 1;
+    pc->cell_v = jv + 1;
+}
+
+/* A cubic sum p[i] t^i, its first and second derivative. */
+static inline void cubic3(const double p[4], double t, double *f, double *df, double *ddf)
+{
+    *f = p[0] + t * (p[1] + t * (p[2] + t * p[3]));
+    *df = p[1] + t * (2.0 * p[2] + 3.0 * t * p[3]);
+    *ddf = 2.0 * p[2] + 6.0 * t * p[3];
+}
+
+int mfmc_road__grid_cached(const mfmc_road_grid *g, double x, double y,
+                           mfmc_road_cache *pc, double *z, double *dzdx, double *dzdy,
+                           double hs[3])
+{
+    double dx, dy, cs, sn, u, v, fu, fv, tu, tv, p[4], q[4], r[4], zu, zv, zuu, zuv, zvv;
+    double rz, drz, ddrz, bk, dbk, ddbk, zz, du2;
+    size_t ju, jv, i;
+    if (g->cphi || !g->v_uniform || g->interp != MFMC_ROAD_SMOOTH)
+        return -1;
+    dx = x - g->px[0];
+    dy = y - g->py[0];
+    cs = g->cphi0;
+    sn = g->sphi0;
+    u = g->u0 + dx * cs + dy * sn;
+    v = -dx * sn + dy * cs;
+    fu = (u - g->u0) * g->inv_du;
+    fv = (v - g->v[0]) * g->inv_dv;
+    if (!(fu >= 1.0 && fu < (double)(g->nu - 2) && fv >= 1.0 && fv < (double)(g->nv - 2)))
+        return -1;
+    ju = (size_t)fu;
+    jv = (size_t)fv;
+    tu = fu - (double)ju;
+    tv = fv - (double)jv;
+    if (pc->cell_u != ju + 1 || pc->cell_v != jv + 1)
+        cache_build(g, ju, jv, pc);
+    /* along v for each power of tu, then along u (Horner) */
+    for (i = 0; i < 4; i++)
+        cubic3(pc->coef + 4 * i, tv, &p[i], &q[i], &r[i]);
+    cubic3(p, tu, &zz, &zu, &zuu);
+    zv = q[0] + tu * (q[1] + tu * (q[2] + tu * q[3]));
+    zuv = q[1] + tu * (2.0 * q[2] + 3.0 * tu * q[3]);
+    zvv = r[0] + tu * (r[1] + tu * (r[2] + tu * r[3]));
+    cubic3(pc->coef + CACHE_REFZ, tu, &rz, &drz, &ddrz);
+    cubic3(pc->coef + CACHE_BANK, tu, &bk, &dbk, &ddbk);
+    /* from cell coordinates to metres; the reference line's height and banking b(u) v */
+    du2 = g->inv_du * g->inv_du;
+    *z = zz + rz + bk * v;
+    zu = (zu + drz) * g->inv_du + dbk * g->inv_du * v;
+    zuu = (zuu + ddrz) * du2 + ddbk * du2 * v;
+    zv = zv * g->inv_dv + bk;
+    zuv = zuv * g->inv_du * g->inv_dv + dbk * g->inv_du;
+    zvv = zvv * (g->inv_dv * g->inv_dv);
+    *dzdx = zu * cs - zv * sn;
+    *dzdy = zu * sn + zv * cs;
+    hs[0] = zuu * cs * cs - 2.0 * zuv * cs * sn + zvv * sn * sn;
+    hs[1] = (zuu - zvv) * cs * sn + zuv * (cs * cs - sn * sn);
+    hs[2] = zuu * sn * sn + 2.0 * zuv * cs * sn + zvv * cs * cs;
+    return 0;
+}
+
 int mfmc_road__grid_eval(const mfmc_road_grid *g, double x, double y, double *z,
                          double *dzdx, double *dzdy, double hs[3])
 {

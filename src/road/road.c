@@ -222,19 +222,11 @@ static int analytic_eval(const mfmc_road_analytic *a, double x, double y, double
     return flags;
 }
 
-int mfmc_road_eval(const mfmc_road *road, double x, double y, mfmc_road_point *out)
+/* The road point of a height, gradient and Hessian: the upward unit normal, friction. */
+static void fill_point(const mfmc_road *road, double z, double zx, double zy,
+                       const double h[3], int flags, mfmc_road_point *out)
 {
-    double z, zx, zy, inv, h[3];
-    int flags;
-    if (!road || !out)
-        return MFMC_EINVAL;
-    if (!isfinite(x) || !isfinite(y))
-        return MFMC_EDOMAIN;
-    if (road->type == MFMC_ROAD_TYPE_CRG)
-        flags = mfmc_road__grid_eval(&road->g, x, y, &z, &zx, &zy, h);
-    else
-        flags = analytic_eval(&road->a, x, y, &z, &zx, &zy, h);
-    inv = 1.0 / sqrt(1.0 + zx * zx + zy * zy);
+    double inv = 1.0 / sqrt(1.0 + zx * zx + zy * zy);
     out->z = z;
     out->dzdx = zx;
     out->dzdy = zy;
@@ -246,7 +238,36 @@ int mfmc_road_eval(const mfmc_road *road, double x, double y, mfmc_road_point *o
     out->nz = inv;
     out->mu = road->mu;
     out->flags = flags;
+}
+
+int mfmc_road_eval(const mfmc_road *road, double x, double y, mfmc_road_point *out)
+{
+    double z, zx, zy, h[3];
+    int flags;
+    if (!road || !out)
+        return MFMC_EINVAL;
+    if (!isfinite(x) || !isfinite(y))
+        return MFMC_EDOMAIN;
+    if (road->type == MFMC_ROAD_TYPE_CRG)
+        flags = mfmc_road__grid_eval(&road->g, x, y, &z, &zx, &zy, h);
+    else
+        flags = analytic_eval(&road->a, x, y, &z, &zx, &zy, h);
+    fill_point(road, z, zx, zy, h, flags, out);
     return MFMC_OK;
+}
+
+int mfmc_road_eval_cached(const mfmc_road *road, double x, double y,
+                          mfmc_road_cache *cache, mfmc_road_point *out)
+{
+    double z, zx, zy, h[3];
+    if (!cache)
+        return MFMC_EINVAL;
+    if (road && out && road->type == MFMC_ROAD_TYPE_CRG && isfinite(x) && isfinite(y) &&
+        mfmc_road__grid_cached(&road->g, x, y, cache, &z, &zx, &zy, h) == 0) {
+        fill_point(road, z, zx, zy, h, 0, out);
+        return MFMC_OK;
+    }
+    return mfmc_road_eval(road, x, y, out);
 }
 
 int mfmc_road_height(const mfmc_road *road, double x, double y, double *z)

@@ -61,6 +61,12 @@ int mfmc_road__read_crg(mfmc_road *r, const char *path, const char *buf, size_t 
 int mfmc_road__grid_eval(const mfmc_road_grid *g, double x, double y, double *z,
                          double *dzdx, double *dzdy, double h[3]);
 
+/* The grid part of mfmc_road_eval_cached: 0 with z, the gradient and h[3] (xx, xy, yy)
+ * through the cache, or -1 where the cache does not apply (then the cache is untouched). */
+int mfmc_road__grid_cached(const mfmc_road_grid *g, double x, double y,
+                           mfmc_road_cache *cache, double *z, double *dzdx, double *dzdy,
+                           double h[3]);
+
 /* Free the grid arrays of r. */
 void mfmc_road__grid_free(mfmc_road *r);
 
