@@ -80,7 +80,9 @@ typedef struct road_state {
     double a[3];       /* A(n) */
     double s, c;       /* camber sine and cosine relative to n */
     double xw[3], zc[3];
-    double j[2][2];    /* dR/d(x, y), analytic */
+    double j[2][2];    /* dR/d(x, y), analytic (when has_j) */
+    int has_j;         /* j computed (evaluate's want_j) */
+    int same_cell;     /* the road was evaluated in the grid cell of the evaluation before */
 } road_state;
 
 /* The residual at (x, y) and its Jacobian, filling st; 0 when the spin axis is along the
@@ -93,14 +95,18 @@ typedef struct road_state {
  * from A = O + (vA - d) zc + uA e, zc = (n - (e.n) e) / c and (6.6-6.7): duA = -K ds,
  * dvA = K (s/c) ds with K = a^2 b^2 / (a^2 s^2 + b^2 c^2)^(3/2) (the ellipse), rt (the
  * circle), 0 (the thin disc). */
-static int evaluate(const road_problem *pb, double x, double y, road_state *st)
+static int evaluate_j(const road_problem *pb, double x, double y, road_state *st,
+                      int want_j)
 {
     double m[3], cr[3], cm, icm, sm, ua, va, d, kk, dz, vd, sc;
     const mfmc_road_point *p = &st->p;
+    size_t cu = pb->cache->cell_u, cv = pb->cache->cell_v;
     int jj;
     /* x, y are finite here; successive evaluations mostly stay in one grid cell, whose
      * polynomials the cache keeps */
     (void)mfmc_road_eval_cached(pb->road, x, y, pb->cache, &st->p);
+    st->same_cell = cu != 0 && cu == pb->cache->cell_u && cv == pb->cache->cell_v;
+    st->has_j = want_j;
     st->x = x;
     st->y = y;
     st->n[0] = p->nx;
@@ -139,6 +145,8 @@ static int evaluate(const road_problem *pb, double x, double y, road_state *st)
     dz = st->a[2] - p->z;
     st->r[0] = st->a[0] - x + dz * p->dzdx;
     st->r[1] = st->a[1] - y + dz * p->dzdy;
+    if (!want_j)
+        return 1;
     /* the Jacobian only steers the iteration (the solution is where R = 0): its factors
      * 1 / c are taken once */
     vd = (va - d) / st->c;
@@ -165,6 +173,11 @@ static int evaluate(const road_problem *pb, double x, double y, road_state *st)
         }
     }
     return 1;
+}
+
+static int evaluate(const road_problem *pb, double x, double y, road_state *st)
+{
+    return evaluate_j(pb, x, y, st, 1);
 }
 
 static double norm2(const double r[2]) { return sqrt(r[0] * r[0] + r[1] * r[1]); }
@@ -195,23 +208,41 @@ static double newton_step(double j00, double j01, double j10, double j11, const 
 static int newton_exact(const road_problem *pb, double x, double y, road_state *st,
                         int *iters)
 {
+    double jp[2][2] = {{0.0, 0.0}, {0.0, 0.0}}, lprev = 0.0;
     int k;
     if (!evaluate(pb, x, y, st))
         return -1;
     for (k = 0; k < 12; k++) {
         road_state tr;
         double dx = 0.0, dy = 0.0, len, lam = 1.0, nr = norm2(st->r);
-        int h, accepted = 0;
+        int h, accepted = 0, last;
         if (nr < ROAD_TOL)
             return 1;
+        if (!st->has_j) {
+            /* the point of a step predicted to be the last, evaluated without its
+             * Jacobian: within the grid cell of the one before the Jacobian changes by
+             * ~1e-5 over such a step, so the step it would give is the one the previous
+             * Jacobian gives to that order -- below a tenth of ROAD_STEP_DONE the test
+             * below would end here too; otherwise the Jacobian after all */
+            double ex, ey, le = newton_step(jp[0][0], jp[0][1], jp[1][0], jp[1][1], st->r,
+                                            ROAD_STEP_MAX, &ex, &ey);
+            if (st->same_cell && le >= 0.0 && le < 0.1 * ROAD_STEP_DONE)
+                return 1;
+            if (!evaluate(pb, st->x, st->y, st))
+                return -1;
+        }
         len = newton_step(st->j[0][0], st->j[0][1], st->j[1][0], st->j[1][1], st->r,
                           ROAD_STEP_MAX, &dx, &dy);
         if (len < 0.0)
             return 0;
         if (len < ROAD_STEP_DONE) /* quadratic convergence: P is within ~len of the root */
             return 1;
+        /* the last step when quadratic convergence predicts the next one, len^3 / lprev^2,
+         * below 1e-11 m: its point needs no Jacobian (above) */
+        last = lprev > 0.0 && len * len * len < 1e-11 * lprev * lprev;
+        memcpy(jp, st->j, sizeof jp);
         for (h = 0; h < 6; h++, lam *= 0.5) {
-            if (!evaluate(pb, st->x + lam * dx, st->y + lam * dy, &tr))
+            if (!evaluate_j(pb, st->x + lam * dx, st->y + lam * dy, &tr, !last || h > 0))
                 return -1;
             if (norm2(tr.r) < nr) {
                 accepted = 1;
@@ -222,7 +253,10 @@ static int newton_exact(const road_problem *pb, double x, double y, road_state *
         if (!accepted)
             return nr < 1e3 * ROAD_TOL ? 1 : 0;
         *st = tr;
+        lprev = len;
     }
+    if (!st->has_j && !evaluate(pb, st->x, st->y, st))
+        return -1;
     return norm2(st->r) < ROAD_TOL;
 }
 
@@ -379,27 +413,34 @@ static int deeper_angle(const road_problem *pb, const road_state *st, double rho
         r2 = dx * dx + dy * dy > r2 ? dx * dx + dy * dy : r2;
     }
     /* An upper bound on the road's height below all of them (mfmc_road_max_height; HUGE_VAL
-     * where the road has none): a point whose gap the road cannot cover even at that
-     * height is no candidate, and its road height is not evaluated.  est <= the bound's
-     * est in floating point too (each operation is monotone), so the points skipped are
-     * exactly ones the test below would reject: the same result, fewer samples. */
+     * where the road has none); then, for a point beyond +-0.1 rad it does not reject, the
+     * bound of the point's own tile (the two nearest points are nearly always evaluated).
+     * A point whose gap the road cannot cover even at that height is no candidate, and its
+     * road height is not evaluated.  est <= the bound's est in floating point too (each
+     * operation is monotone), so the points skipped are exactly ones the test below would
+     * reject: the same result, fewer samples (rows contact 11.x). */
     zmax = mfmc_road_max_height(pb->road, st->a[0], st->a[1], sqrt(r2));
     for (k = 0; k < GUARD_N; k++) {
-        double d[3], est, ep, zq;
+        double d[3], est, ep, zq, need;
         int i;
         for (i = 0; i < 3; i++)
             d[i] = st->a[i] - q[k][i];
         ep = rho + dot3(st->n, d);
-        if ((zmax - q[k][2]) * st->n[2] - ep <= 0.5 * (rho - ep) + ROAD_DEEPER)
+        need = 0.5 * (rho - ep) + ROAD_DEEPER;
+        if ((zmax - q[k][2]) * st->n[2] - ep <= need)
             continue;
         for (m = 0; m < ntried; m++) /* a candidate already tried from this solution */
             if (tried[m] == guard_angle[k])
                 break;
         if (m < ntried)
             continue;
+        if (k >= 2 &&
+            (mfmc_road_max_height(pb->road, q[k][0], q[k][1], 0.0) - q[k][2]) * st->n[2] -
+                    ep <= need)
+            continue;
         (void)mfmc_road_height(pb->road, q[k][0], q[k][1], &zq);
         est = (zq - q[k][2]) * st->n[2]; /* exact on the contact plane itself */
-        if (est - ep > 0.5 * (rho - ep) + ROAD_DEEPER && est > best) {
+        if (est - ep > need && est > best) {
             best = est;
             *angle = guard_angle[k];
             found = 1;

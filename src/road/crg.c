@@ -470,10 +470,10 @@ int mfmc_road__read_crg(mfmc_road *r, const char *path, const char *buf, size_t 
         fail(errbuf, errlen, st, path, 0, "grid too large (more than 2^30 values)");
         goto out;
     }
-    /* storage: doubles u, refz, bank, px, py, cphi, sphi, rmax, rmin (nu each), v (nv);
-     * floats z */
-    nd = 9 * nu + nv;
-    total = nd * sizeof(double) + nu * nv * sizeof(float);
+    /* storage: doubles u, refz, bank, px, py, cphi, sphi (nu each), v (nv); floats z, then
+     * the tile bounds (mfmc_road_max_height: (nu / 2) (nv / 2) floats, 1/4 of z) */
+    nd = 7 * nu + nv;
+    total = nd * sizeof(double) + (nu * nv + (nu / 2) * (nv / 2)) * sizeof(float);
     r->block = mfmc_road__realloc(a, NULL, 0, total);
     row = mfmc_road__realloc(a, NULL, 0, h.nch * sizeof *row);
     if (!r->block || !row) {
@@ -489,10 +489,11 @@ int mfmc_road__read_crg(mfmc_road *r, const char *path, const char *buf, size_t 
     g->py = dp + 4 * nu;
     g->cphi = dp + 5 * nu;
     g->sphi = dp + 6 * nu;
-    g->rmax = dp + 7 * nu;
-    g->rmin = dp + 8 * nu;
-    g->v = dp + 9 * nu;
+    g->v = dp + 7 * nu;
     g->z = (float *)(dp + nd);
+    g->tile = g->z + nu * nv;
+    g->ntu = nu / 2;
+    g->ntv = nv / 2;
     g->nu = nu;
     g->nv = nv;
     g->u0 = h.start_u;
@@ -700,17 +701,39 @@ int mfmc_road__read_crg(mfmc_road *r, const char *path, const char *buf, size_t 
             g->bank = NULL;
         g->bank_const = h.start_b;
     }
-    /* each row's node heights' range (mfmc_road_max_height) */
-    for (i = 0; i < nu; i++) {
-        double hi = -HUGE_VAL, lo = HUGE_VAL, b = g->bank ? g->bank[i] : g->bank_const;
-        double rz = g->refz ? g->refz[i] : 0.0;
-        for (j = 0; j < nv; j++) {
-            double zn = (double)g->z[i * nv + j] + rz + b * g->v[j];
-            hi = zn > hi ? zn : hi;
-            lo = zn < lo ? zn : lo;
-        }
-        g->rmax[i] = hi;
-        g->rmin[i] = lo;
+    /* the tile bounds (mfmc_road_max_height): a height inside cell j interpolates the nodes
+     * j-1 .. j+2 of each direction, N = z + refz(u) + banking(u) v, as sum W N with sum W = 1
+     * (the weights reproduce constants and v); the cubic weights of one direction have
+     * negative parts of at most t (1 - t) / 2 <= 1/8 (also with the one-sided end slopes),
+     * so sum |W| <= 1.25^2 and the negative weights add at most (1.25^2 - 1) / 2 = 0.28125
+     * of the nodes' range (bilinear: none).  Over the 5 x 5 nodes of a tile's 2 x 2 cells,
+     * plus 1e-12 (1 + |max|) for the rounding of an evaluation, rounded up to a float. */
+    if (g->cphi || !g->v_uniform) {
+        g->tile = NULL;
+    } else {
+        double over = interp == MFMC_ROAD_SMOOTH ? 0.28125 : 0.0;
+        size_t p, q;
+        for (p = 0; p < g->ntu; p++)
+            for (q = 0; q < g->ntv; q++) {
+                size_t i0 = 2 * p >= 1 ? 2 * p - 1 : 0, i1 = 2 * p + 3 < nu ? 2 * p + 3 : nu - 1;
+                size_t j0 = 2 * q >= 1 ? 2 * q - 1 : 0, j1 = 2 * q + 3 < nv ? 2 * q + 3 : nv - 1;
+                double hi = -HUGE_VAL, lo = HUGE_VAL, bound;
+                float f;
+                for (i = i0; i <= i1; i++) {
+                    double b = g->bank ? g->bank[i] : g->bank_const;
+                    double rz = g->refz ? g->refz[i] : 0.0;
+                    for (j = j0; j <= j1; j++) {
+                        double zn = (double)g->z[i * nv + j] + rz + b * g->v[j];
+                        hi = zn > hi ? zn : hi;
+                        lo = zn < lo ? zn : lo;
+                    }
+                }
+                bound = hi + over * (hi - lo) + 1e-12 * (1.0 + fabs(hi));
+                f = (float)bound;
+                if ((double)f < bound)
+                    f = nextafterf(f, HUGE_VALF);
+                g->tile[p * g->ntv + q] = f;
+            }
     }
     /* the curvature bound (mfmc_road_max_curvature): the Hermite interpolant's second
      * derivative at a cell end is 2 D(k) - D(k+1) in second differences D, so at most 3

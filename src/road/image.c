@@ -55,8 +55,7 @@ static void repoint(mfmc_road *r, uintptr_t old, char *nb)
     g->bank = moved(g->bank, old, nb);
     g->px = moved(g->px, old, nb);
     g->py = moved(g->py, old, nb);
-    g->rmax = moved(g->rmax, old, nb);
-    g->rmin = moved(g->rmin, old, nb);
+    g->tile = moved(g->tile, old, nb);
     g->cphi = moved(g->cphi, old, nb);
     g->sphi = moved(g->sphi, old, nb);
     r->block = nb;

@@ -307,33 +307,42 @@ double mfmc_road_max_curvature(const mfmc_road *road)
     }
 }
 
+/* The tile (mfmc_road_grid.tile) of grid coordinate f = (w - w0) / dw: its cell
+ * floor(f), clamped to the n - 1 cells, halved. */
+static size_t tile_of(double f, size_t n)
+{
+    /* (truncation is floor for f > 0, and no libm call) */
+    size_t k = !(f > 0.0) ? 0 : (f >= (double)(n - 2) ? n - 2 : (size_t)f);
+    return k / 2;
+}
+
 double mfmc_road_max_height(const mfmc_road *road, double x, double y, double radius)
 {
     const mfmc_road_grid *g;
-    double uc, fu0, fu1, hi = -HUGE_VAL, lo = HUGE_VAL;
-    size_t i0, i1, i;
+    double uc, vc, pad, hi = -HUGE_VAL;
+    size_t p0, p1, q0, q1, p, q;
     if (!road || road->type != MFMC_ROAD_TYPE_CRG || !(radius >= 0.0) || !isfinite(x) ||
         !isfinite(y) || !isfinite(radius))
         return HUGE_VAL;
     g = &road->g;
-    if (g->cphi || !g->v_uniform)
+    if (!g->tile)
         return HUGE_VAL;
-    /* the rows whose nodes enter the interpolation anywhere in u_c +- radius: cells
-     * floor((u - u0) / du) of that range, each with nodes one before to two after */
+    /* the tiles of the cells that u_c +- radius, v_c +- radius reach (the square around the
+     * disc), 1e-9 m wider for the rounding of a point's (u, v); outside the grid the border
+     * cells, whose heights continue there */
     uc = g->u0 + (x - g->px[0]) * g->cphi0 + (y - g->py[0]) * g->sphi0;
-    fu0 = floor((uc - radius - g->u0) * g->inv_du) - 1.0;
-    fu1 = floor((uc + radius - g->u0) * g->inv_du) + 2.0;
-    i0 = fu0 <= 0.0 ? 0 : (fu0 >= (double)(g->nu - 1) ? g->nu - 1 : (size_t)fu0);
-    i1 = fu1 <= 0.0 ? 0 : (fu1 >= (double)(g->nu - 1) ? g->nu - 1 : (size_t)fu1);
-    for (i = i0; i <= i1; i++) {
-        hi = g->rmax[i] > hi ? g->rmax[i] : hi;
-        lo = g->rmin[i] < lo ? g->rmin[i] : lo;
+    vc = -(x - g->px[0]) * g->sphi0 + (y - g->py[0]) * g->cphi0;
+    pad = radius + 1e-9;
+    p0 = tile_of((uc - pad - g->u0) * g->inv_du, g->nu);
+    p1 = tile_of((uc + pad - g->u0) * g->inv_du, g->nu);
+    q0 = tile_of((vc - pad - g->v[0]) * g->inv_dv, g->nv);
+    q1 = tile_of((vc + pad - g->v[0]) * g->inv_dv, g->nv);
+    for (p = p0; p <= p1; p++) {
+        const float *t = g->tile + p * g->ntv;
+        for (q = q0; q <= q1; q++)
+            hi = (double)t[q] > hi ? (double)t[q] : hi;
     }
-    /* An interpolated height is sum W_ab H_ab over 4 x 4 node heights with sum W = 1; the
-     * cubic weights of one direction have negative parts of at most t (1 - t) / 2 <= 1/8
-     * (also with the one-sided end slopes), so sum |W| <= 1.25^2 and the negative weights
-     * add at most (1.25^2 - 1) / 2 = 0.28125 of the nodes' range (bilinear: none) */
-    return hi + (g->interp == MFMC_ROAD_SMOOTH ? 0.28125 : 0.0) * (hi - lo) + 1e-12;
+    return hi;
 }
 
 /* ---- the mfmc road file ----------------------------------------------------------------- */

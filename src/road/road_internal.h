@@ -26,8 +26,11 @@ typedef struct mfmc_road_grid {
     double *bank;       /* nu banking values (cross slope), NULL if none */
     double bank_const;  /* REFERENCE_LINE_START_B when there is no banking channel */
     double *px, *py;    /* nu reference-line points */
-    double *rmax, *rmin; /* nu: the largest and smallest node height of row i (grid value,
-                            reference-line height and banking at every long section) */
+    float *tile;        /* mfmc_road_max_height: an upper bound of the height over each
+                           tile of 2 x 2 cells (tile (p, q): cells 2p, 2p+1 along u and
+                           2q, 2q+1 along v), ntu * ntv, row p at tile + p ntv; NULL for a
+                           curved reference line or non-uniform long sections */
+    size_t ntu, ntv;    /* nu / 2, nv / 2 */
     double *cphi, *sphi; /* nu: heading of the segment ending at point i (i >= 1; row 0 =
                             row 1), NULL for a straight line */
     double cphi0, sphi0; /* heading of a straight line */
