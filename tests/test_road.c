@@ -7,6 +7,7 @@
  * line their message names).
  */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -32,6 +33,10 @@ static mfmc_road *open_data(const char *rel, int interp, int expect_status)
     mfmc_road *r = NULL;
     int st = mfmc_road_open(mfmc_test_data_path(path, sizeof path, rel), interp, NULL, &r,
                             err, sizeof err);
+    if (expect_status < 0 && st == MFMC_WARNING) /* -1: OK or a warning */
+        expect_status = MFMC_WARNING;
+    else if (expect_status < 0)
+        expect_status = MFMC_OK;
     if (st != expect_status)
         print_error("%s: status %d, expected %d: %s\n", rel, st, expect_status, err);
     assert_int_equal(st, expect_status);
@@ -430,6 +435,7 @@ static const bound_row bound_rows[] = {
     {"road 7.2", "road/quad_lrfi.crg", -0.5, 10.5, -2.0, 2.0},
     {"road 7.3", "road/quad_kdbi.crg", 0.0, 10.0, -1.5, 1.5},
     {"road 7.4", "road/bank_phi_slope.crg", -1.0, 12.0, -3.0, 3.0},
+    {"road 7.10", "road/bank_slope.crg", -0.5, 10.5, -2.0, 2.0},
 };
 
 static void test_height_bound(void **state)
@@ -464,7 +470,7 @@ static void test_height_bound(void **state)
                                  f * rad, x, y, zb);
                 }
             }
-            if (i < 3 && nbounded != 4000)
+            if (w->file[5] != 'b' && nbounded != 4000) /* all but the curved line's */
                 fail_msg("%s: %d of 4000 points bounded", w->id, nbounded);
             mfmc_road_free(&r);
         }
@@ -491,6 +497,152 @@ static void test_height_bound(void **state)
     }
 }
 
+/* ---- road 7.9: the tile bound at a point -------------------------------------------------
+ * mfmc_road_max_height(x, y, 0), the bound of the point's own 2 x 2-cell tile, against the
+ * height there: at 20000 points of the rough road (smooth and bilinear) half of them on a
+ * grid line along u, v or both (where a point's cell may be either neighbour); never
+ * below, and useful: on average within 2.5 mm of the height (the road's texture is 1 mm,
+ * its undulation 3 mm). */
+static void test_tile_bound(void **state)
+{
+    unsigned long seed = 777;
+    (void)state;
+    for (int interp = 0; interp < 2; interp++) {
+        mfmc_road *r = open_data("road/rough_krbi.crg", interp, MFMC_OK);
+        double slack = 0.0;
+        for (int k = 0; k < 20000; k++) {
+            double x, y, z, zb;
+            seed = seed * 6364136223846793005ul + 1442695040888963407ul;
+            x = -0.2 + 10.4 * (double)((seed >> 11) & 0xfffff) / 1048575.0;
+            y = -1.2 + 2.4 * (double)((seed >> 33) & 0xfffff) / 1048575.0;
+            if (k % 4 == 1 || k % 4 == 3) /* on a node row (u = 0.05 i) */
+                x = 0.05 * floor(x / 0.05 + 0.5);
+            if (k % 4 >= 2) /* on a long section (v = -1 + 0.05 j) */
+                y = -1.0 + 0.05 * floor((y + 1.0) / 0.05 + 0.5);
+            zb = mfmc_road_max_height(r, x, y, 0.0);
+            assert_int_equal(mfmc_road_height(r, x, y, &z), MFMC_OK);
+            if (!(z <= zb))
+                fail_msg("road 7.9 (%s): height %.12g at (%.9g, %.9g) above its tile's bound "
+                         "%.12g", interp ? "bilinear" : "smooth", z, x, y, zb);
+            slack += zb - z;
+        }
+        if (!(slack / 20000 < 0.0025))
+            fail_msg("road 7.9 (%s): the bound is on average %g m above the height",
+                     interp ? "bilinear" : "smooth", slack / 20000);
+        mfmc_road_free(&r);
+    }
+}
+
+/* ---- road 8.x: mfmc_road_eval_cached ------------------------------------------------------
+ * The cached evaluation (a grid cell's polynomials kept by the caller) against
+ * mfmc_road_eval along a walk of 20000 points (steps of up to 2 cm, every 50th a jump
+ * anywhere, beyond the grid too), one cache throughout: where the cache applies (a smooth
+ * grid on a straight line) to tol_z in the height, tol_g in the gradient and normal, tol_h
+ * in the second derivatives (the polynomial form rounds differently from the tensor
+ * weights); elsewhere bit for bit (exact = 1: the bilinear grid, a curved reference line,
+ * an analytic road).  The flags agree everywhere. */
+typedef struct cache_row {
+    const char *id, *file; /* file NULL: the analytic sine road */
+    int interp, exact;
+    double x0, x1, y0, y1;
+    double tol_z, tol_g, tol_h;
+} cache_row;
+
+static const cache_row cache_rows[] = {
+    {"road 8.1", "road/rough_krbi.crg", MFMC_ROAD_SMOOTH, 0, -0.3, 10.3, -1.2, 1.2, 1e-17,
+     1e-15, 1e-12},
+    {"road 8.2", "road/quad_krbi.crg", MFMC_ROAD_SMOOTH, 0, -0.3, 10.3, -1.7, 1.7, 1e-14,
+     1e-14, 1e-12},
+    {"road 8.3", "road/quad_ldfi_rotated.crg", MFMC_ROAD_SMOOTH, 0, 5.0, 20.0, 0.0, 15.0,
+     1e-14, 1e-14, 1e-12},
+    {"road 8.4", "road/bank_slope.crg", MFMC_ROAD_SMOOTH, 0, -0.3, 10.3, -1.7, 1.7, 1e-14,
+     1e-14, 1e-12},
+    {"road 8.5", "road/bank_phi_slope.crg", MFMC_ROAD_SMOOTH, 1, 0.0, 12.0, -1.0, 5.0, 0, 0,
+     0},
+    {"road 8.6", "road/rough_krbi.crg", MFMC_ROAD_BILINEAR, 1, -0.3, 10.3, -1.2, 1.2, 0, 0,
+     0},
+    {"road 8.7", NULL, MFMC_ROAD_SMOOTH, 1, -5.0, 5.0, -5.0, 5.0, 0, 0, 0},
+};
+
+static void cache_compare(const cache_row *w, const mfmc_road_point *a,
+                          const mfmc_road_point *b, double x, double y)
+{
+    const double ga[] = {a->dzdx, a->dzdy, a->nx, a->ny, a->nz};
+    const double gb[] = {b->dzdx, b->dzdy, b->nx, b->ny, b->nz};
+    const double ha[] = {a->dzdxx, a->dzdxy, a->dzdyy}, hb[] = {b->dzdxx, b->dzdxy, b->dzdyy};
+    int bad = a->flags != b->flags || a->mu != b->mu || !(fabs(a->z - b->z) <= w->tol_z);
+    for (int i = 0; i < 5; i++)
+        bad |= !(fabs(ga[i] - gb[i]) <= w->tol_g);
+    for (int i = 0; i < 3; i++)
+        bad |= !(fabs(ha[i] - hb[i]) <= w->tol_h);
+    if (w->exact)
+        bad |= memcmp(a, b, offsetof(mfmc_road_point, flags)) != 0; /* the doubles */
+    if (bad)
+        fail_msg("%s %s: at (%.9g, %.9g) cached z %.17g zx %.17g zxx %.17g flags %d, "
+                 "mfmc_road_eval %.17g %.17g %.17g %d", w->id, w->file ? w->file : "sine",
+                 x, y, a->z, a->dzdx, a->dzdxx, a->flags, b->z, b->dzdx, b->dzdxx, b->flags);
+}
+
+static void test_eval_cached(void **state)
+{
+    unsigned long seed = 4242;
+    mfmc_road_cache cache;
+    (void)state;
+    memset(&cache, 0, sizeof cache);
+    for (size_t i = 0; i < sizeof cache_rows / sizeof cache_rows[0]; i++) {
+        const cache_row *w = &cache_rows[i];
+        mfmc_road_analytic d = {.kind = MFMC_ROAD_SINE, .height = 0.01, .length = 2.0,
+                                .heading = 0.4};
+        mfmc_road *r = w->file ? open_data(w->file, w->interp, -1) : make(d);
+        double x = 0.5 * (w->x0 + w->x1), y = 0.5 * (w->y0 + w->y1);
+        for (int k = 0; k < 20000; k++) {
+            mfmc_road_point a, b;
+            double f1, f2;
+            seed = seed * 6364136223846793005ul + 1442695040888963407ul;
+            f1 = (double)((seed >> 11) & 0xfffff) / 1048575.0;
+            f2 = (double)((seed >> 33) & 0xfffff) / 1048575.0;
+            if (k % 50 == 0) {
+                x = w->x0 + (w->x1 - w->x0) * f1;
+                y = w->y0 + (w->y1 - w->y0) * f2;
+            } else {
+                x += 0.02 * (f1 - 0.5);
+                y += 0.02 * (f2 - 0.5);
+            }
+            assert_int_equal(mfmc_road_eval_cached(r, x, y, &cache, &a), MFMC_OK);
+            assert_int_equal(mfmc_road_eval(r, x, y, &b), MFMC_OK);
+            cache_compare(w, &a, &b, x, y);
+        }
+        mfmc_road_free(&r);
+    }
+    {
+        /* road 8.8: one cache alternating between two grids answers each with its own
+         * cell (it knows whose cell it holds) */
+        mfmc_road *q = open_data("road/quad_krbi.crg", MFMC_ROAD_SMOOTH, MFMC_OK);
+        mfmc_road *b = open_data("road/bank_slope.crg", MFMC_ROAD_SMOOTH, -1);
+        for (int k = 0; k < 200; k++) {
+            mfmc_road_point a, e;
+            mfmc_road *r = k % 2 ? b : q;
+            double x = 2.0 + 0.001 * k, y = 0.3;
+            assert_int_equal(mfmc_road_eval_cached(r, x, y, &cache, &a), MFMC_OK);
+            assert_int_equal(mfmc_road_eval(r, x, y, &e), MFMC_OK);
+            MFMC_CHECK_CLOSE("road 8.8 a cache shared by two roads", "z", a.z, e.z, 1e-15);
+        }
+        mfmc_road_free(&q);
+        mfmc_road_free(&b);
+    }
+    {
+        /* road 8.9: the bad arguments of mfmc_road_eval, and a NULL cache */
+        mfmc_road *r = open_data("road/quad_krbi.crg", MFMC_ROAD_SMOOTH, MFMC_OK);
+        mfmc_road_point a;
+        assert_int_equal(mfmc_road_eval_cached(r, 1.0, 0.0, NULL, &a), MFMC_EINVAL);
+        assert_int_equal(mfmc_road_eval_cached(NULL, 1.0, 0.0, &cache, &a), MFMC_EINVAL);
+        assert_int_equal(mfmc_road_eval_cached(r, 1.0, 0.0, &cache, NULL), MFMC_EINVAL);
+        assert_int_equal(mfmc_road_eval_cached(r, NAN, 0.0, &cache, &a), MFMC_EDOMAIN);
+        assert_int_equal(mfmc_road_eval_cached(r, 1.0, INFINITY, &cache, &a), MFMC_EDOMAIN);
+        mfmc_road_free(&r);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -498,6 +650,7 @@ int main(void)
         cmocka_unit_test(test_crg),          cmocka_unit_test(test_crg_refline),
         cmocka_unit_test(test_crg_continuity), cmocka_unit_test(test_bad_files),
         cmocka_unit_test(test_road_file), cmocka_unit_test(test_height_bound),
+        cmocka_unit_test(test_tile_bound), cmocka_unit_test(test_eval_cached),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -19,6 +19,8 @@
  *   contact 8.x  the contact alone (mfmc_road_contact_find) and its plane in mfmc_eval_wheel
  *   contact 9.x  every road kind and both OpenCRG evaluations over random poses (camber to
  *                +-63 degrees, on and off the road): a usable status, no NaN or Inf
+ *   contact 11.x the search for a second contact with the height bounds (tiles) and
+ *                without any: the same contacts on a rough road
  */
 #include <math.h>
 #include <stddef.h>
@@ -958,6 +960,93 @@ static void test_friction(void **state)
     mfmc_road_free(&one);
 }
 
+/* ---- contact 11.x: the search for a second contact with and without height bounds -------
+ * Each road against the same heights on a reference line given by a heading channel of
+ * zeros (tests/data/road/rough_phi_krbi.crg, step_phi_krbi.crg): a curved line has no tile
+ * bounds
+ * (mfmc_road_max_height is HUGE_VAL), so there every contour point of the search is
+ * evaluated, and no cache (the nearest-segment evaluation, the same surface to rounding).
+ * Over random poses (x in the row's range, y within +-0.3 m, camber within +-55 degrees,
+ * the centre (0.26 ... 0.32 m) cos(camber) above the road below it -- heavily loaded up to
+ * unloaded, R0 0.319 m --, improved and legacy contours) the contacts agree: rho, P, A and
+ * the normal to 1e-12 and the same flags (the bounded search restarts where the unbounded
+ * one does); at least min_restarted of the poses restart (the row reaches the search's
+ * deeper solutions: the step; on the rough road, whose texture bends less than the tyre,
+ * there are none). */
+typedef struct bounded_row {
+    const char *id, *bounded, *unbounded;
+    double x0, x1;
+    int poses, min_restarted;
+} bounded_row;
+
+static const bounded_row bounded_rows[] = {
+    {"contact 11.1", "road/rough_krbi.crg", "road/rough_phi_krbi.crg", 1.0, 9.0, 20000, 0},
+    {"contact 11.2", "road/step_krbi.crg", "road/step_phi_krbi.crg", 1.6, 2.4, 4000, 20},
+};
+
+static void test_bounded_search(void **state)
+{
+    char path[1024], err[256];
+    mfmc_tyre *t = NULL;
+    unsigned long seed = 2026;
+    (void)state;
+    assert_int_equal(mfmc_tyre_load(mfmc_data_path(path, sizeof path,
+                                                   "front_120_70_ZR17.tir"),
+                                    NULL, &t, err, sizeof err) <= MFMC_WARNING,
+                     1);
+    for (size_t row = 0; row < sizeof bounded_rows / sizeof bounded_rows[0]; row++) {
+        const bounded_row *w = &bounded_rows[row];
+        mfmc_road *rb = NULL, *ru = NULL;
+        int restarted = 0;
+        assert_true(mfmc_road_open(mfmc_test_data_path(path, sizeof path, w->bounded),
+                                   MFMC_ROAD_SMOOTH, NULL, &rb, err, sizeof err) == MFMC_OK);
+        assert_true(mfmc_road_open(mfmc_test_data_path(path, sizeof path, w->unbounded),
+                                   MFMC_ROAD_SMOOTH, NULL, &ru, err, sizeof err) == MFMC_OK);
+        assert_true(mfmc_road_max_height(rb, 0.5 * (w->x0 + w->x1), 0.0, 0.2) < 1.0);
+        assert_true(mfmc_road_max_height(ru, 0.5 * (w->x0 + w->x1), 0.0, 0.2) == HUGE_VAL);
+        for (int k = 0; k < w->poses; k++) {
+            mfmc_road_wheel_input in;
+            mfmc_road_contact cb, cu;
+            mfmc_options o = {.model = k % 2 ? MFMC_MODEL_LEGACY : MFMC_MODEL_IMPROVED};
+            double f[4], g, z, dev;
+            for (int i = 0; i < 4; i++) {
+                seed = seed * 6364136223846793005ul + 1442695040888963407ul;
+                f[i] = (double)((seed >> 11) & 0xfffff) / 1048575.0;
+            }
+            memset(&in, 0, sizeof in);
+            in.centre[0] = w->x0 + (w->x1 - w->x0) * f[0];
+            in.centre[1] = -0.3 + 0.6 * f[1];
+            assert_int_equal(mfmc_road_height(rb, in.centre[0], in.centre[1], &z), MFMC_OK);
+            g = (-55.0 + 110.0 * f[3]) * PI / 180.0;
+            in.centre[2] = z + (0.26 + 0.06 * f[2]) * cos(g);
+            in.spin_axis[1] = cos(g);
+            in.spin_axis[2] = sin(g);
+            in.velocity[0] = 15.0;
+            in.omega = 50.0;
+            assert_true(mfmc_road_contact_find(t, rb, &o, &in, &cb) <= MFMC_WARNING);
+            assert_true(mfmc_road_contact_find(t, ru, &o, &in, &cu) <= MFMC_WARNING);
+            dev = fabs(cb.rho - cu.rho);
+            for (int i = 0; i < 3; i++) {
+                dev = fmax(dev, fabs(cb.point_p[i] - cu.point_p[i]));
+                dev = fmax(dev, fabs(cb.point_a[i] - cu.point_a[i]));
+                dev = fmax(dev, fabs(cb.normal[i] - cu.normal[i]));
+            }
+            if (!(dev <= 1e-12) || cb.flags != cu.flags)
+                fail_msg("%s pose %d (x %.6f, y %.6f, camber %.3f, model %d): bounded and "
+                         "unbounded search differ by %g (rho %.15g / %.15g, flags %d / %d)",
+                         w->id, k, in.centre[0], in.centre[1], g, o.model, dev, cb.rho,
+                         cu.rho, cb.flags, cu.flags);
+            restarted += (cb.flags & MFMC_ROAD_FLAG_RESTARTED) != 0;
+        }
+        if (restarted < w->min_restarted)
+            fail_msg("%s: only %d of %d poses restarted (expected the search's deeper "
+                     "solutions)", w->id, restarted, w->poses);
+        mfmc_road_free(&rb);
+        mfmc_road_free(&ru);
+    }
+    mfmc_tyre_free(&t);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -966,6 +1055,7 @@ int main(void)
         cmocka_unit_test(test_bad),    cmocka_unit_test(test_points),
         cmocka_unit_test(test_rough),  cmocka_unit_test(test_contact_only),
         cmocka_unit_test(test_random_poses), cmocka_unit_test(test_friction),
+        cmocka_unit_test(test_bounded_search),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

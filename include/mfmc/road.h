@@ -148,23 +148,27 @@ MFMC_API int mfmc_road_eval(const mfmc_road *road, double x, double y, mfmc_road
 /*
  * A cache for evaluating a road many times near one place (mfmc_road_eval_cached; the
  * contact routine's iterations): the smooth OpenCRG grid cell of the last call, as the
- * polynomials of its cubic Hermite patch (208 bytes, the caller's memory; the road stays
- * read-only).  Its members are private.  Zero it before the first use (= {0}, memset);
- * one cache per thread.
+ * polynomials of its cubic Hermite patch, with the node values they were made from (336
+ * bytes, the caller's memory; the road stays read-only).  Its members are private.  Zero
+ * it before the first use (= {0}, memset); one cache per thread.  It may go from road to
+ * road, also to one opened where a freed one was: a cell is used again only when its 16
+ * heights and the reference line's values there are the ones it was made from.
  */
 typedef struct mfmc_road_cache {
     size_t cell_u, cell_v; /* the cell's indices + 1; 0: empty */
-    double coef[24];
+    double coef[24];       /* the polynomials */
+    float node[16];        /* the 4 x 4 heights they were made from */
+    double line[8];        /* and the reference-line heights and banking (4 each) */
 } mfmc_road_cache;
 
 /*
  * mfmc_road_eval through a cache: inside a smooth OpenCRG grid on a straight reference line
  * with uniform long sections (its interior cells, nodes on all sides) the cell's 16
- * polynomial coefficients are computed when the point enters it and then evaluated by
- * Horner's rule, about half the work of mfmc_road_eval for a point in the same cell; the
- * values agree with mfmc_road_eval's to rounding (a few 1e-16 relative; rows road 8.x).
- * Elsewhere, and for every other road, it is mfmc_road_eval.  Same returns; cache NULL:
- * MFMC_EINVAL.
+ * polynomial coefficients are computed when the point enters it and then evaluated
+ * (Estrin's scheme), about half the work of mfmc_road_eval for a point in the same cell;
+ * the values agree with mfmc_road_eval's to rounding (rows road 8.x: 1e-13 relative to the
+ * heights' range and per cell size for the derivatives).  Elsewhere, and for every other
+ * road, it is mfmc_road_eval, bit for bit.  Same returns; cache NULL: MFMC_EINVAL.
  */
 MFMC_API int mfmc_road_eval_cached(const mfmc_road *road, double x, double y,
                                    mfmc_road_cache *cache, mfmc_road_point *out);

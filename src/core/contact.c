@@ -30,13 +30,14 @@ double mfmc_contact_lowest_point(const mfmc_geometry *g, int improved, double s,
                                  double *ua, double *va, double *rc)
 {
     if (improved) {
-        double a = g->a, b = g->b, n = sqrt(a * a * s * s + b * b * co * co);
-        /* ellipse_lowest_point's operations, its n shared with the radius of curvature of
-         * the ellipse at A, a^2 b^2 / n^3 */
-        *ua = -a * a * s / n;
-        *va = -b * b * co / n;
+        /* (6.6-6.8) as ellipse_lowest_point, through one reciprocal 1 / n shared with the
+         * radius of curvature of the ellipse at A, a^2 b^2 / n^3 (the road routine calls
+         * this at every iteration) */
+        double a = g->a, b = g->b, rn = 1.0 / sqrt(a * a * s * s + b * b * co * co);
+        *ua = -a * a * s * rn;
+        *va = -b * b * co * rn;
         if (rc)
-            *rc = a * a * (b * b) / (n * n * n);
+            *rc = a * a * (b * b) * (rn * rn * rn);
         return g->r0 - g->b;
     }
     *ua = -g->rt * s;

@@ -363,8 +363,8 @@ static void rotation_prepare(const road_problem *pb, const double a[3], axis_rot
 }
 
 /* The prepared point rotated by the angle of cosine c and sine s. */
-static void rotation_apply(const road_problem *pb, const axis_rotation *r, double c, double s,
-                           double q[3])
+static inline void rotation_apply(const road_problem *pb, const axis_rotation *r, double c,
+                                  double s, double q[3])
 {
     int i;
     for (i = 0; i < 3; i++)

@@ -1038,32 +1038,58 @@ static inline void catmull_rom(double z0, double z1, double z2, double z3, doubl
 #define CACHE_REFZ 16
 #define CACHE_BANK 20
 
-/* The polynomials of cell (ju, jv) (nodes ju-1 .. ju+2, jv-1 .. jv+2 all inside). */
-static void cache_build(const mfmc_road_grid *g, size_t ju, size_t jv, mfmc_road_cache *pc)
+/* The reference line's height and banking at the 4 rows ju-1 .. ju+2 (0 without a height
+ * channel, the constant banking without a banking channel). */
+static void cache_line(const mfmc_road_grid *g, size_t ju, double line[8])
+{
+    size_t a;
+    for (a = 0; a < 4; a++) {
+        line[a] = g->refz ? g->refz[ju - 1 + a] : 0.0;
+        line[4 + a] = g->bank ? g->bank[ju - 1 + a] : g->bank_const;
+    }
+}
+
+/* Whether the cache holds cell (ju, jv) of this grid: the same cell, made from the same
+ * values (zr: its first node). */
+static int cache_holds(const mfmc_road_grid *g, const mfmc_road_cache *pc, size_t ju,
+                       size_t jv, const float *zr)
+{
+    double line[8];
+    size_t a, b;
+    if (pc->cell_u != ju + 1 || pc->cell_v != jv + 1)
+        return 0;
+    for (a = 0; a < 4; a++, zr += g->nv)
+        for (b = 0; b < 4; b++)
+            if (zr[b] != pc->node[4 * a + b])
+                return 0;
+    cache_line(g, ju, line);
+    for (a = 0; a < 8; a++)
+        if (line[a] != pc->line[a])
+            return 0;
+    return 1;
+}
+
+/* The polynomials of cell (ju, jv) (nodes ju-1 .. ju+2, jv-1 .. jv+2 all inside; zr: the
+ * first). */
+static void cache_build(const mfmc_road_grid *g, size_t ju, size_t jv, const float *zr,
+                        mfmc_road_cache *pc)
 {
     double y[4][4], *c = pc->coef;
-    const float *zr = g->z + (ju - 1) * g->nv + (jv - 1);
     size_t a, j;
-    for (a = 0; a < 4; a++, zr += g->nv)
+    for (a = 0; a < 4; a++, zr += g->nv) {
+        for (j = 0; j < 4; j++)
+            pc->node[4 * a + j] = zr[j];
         catmull_rom((double)zr[0], (double)zr[1], (double)zr[2], (double)zr[3], y[a]);
+    }
     for (j = 0; j < 4; j++) {
         double p[4];
         catmull_rom(y[0][j], y[1][j], y[2][j], y[3][j], p);
         for (a = 0; a < 4; a++)
             c[4 * a + j] = p[a];
     }
-    if (g->refz)
-        catmull_rom(g->refz[ju - 1], g->refz[ju], g->refz[ju + 1], g->refz[ju + 2],
-                    c + CACHE_REFZ);
-    else
-        c[CACHE_REFZ] = c[CACHE_REFZ + 1] = c[CACHE_REFZ + 2] = c[CACHE_REFZ + 3] = 0.0;
-    if (g->bank) {
-        catmull_rom(g->bank[ju - 1], g->bank[ju], g->bank[ju + 1], g->bank[ju + 2],
-                    c + CACHE_BANK);
-    } else {
-        c[CACHE_BANK] = g->bank_const;
-        c[CACHE_BANK + 1] = c[CACHE_BANK + 2] = c[CACHE_BANK + 3] = 0.0;
-    }
+    cache_line(g, ju, pc->line);
+    catmull_rom(pc->line[0], pc->line[1], pc->line[2], pc->line[3], c + CACHE_REFZ);
+    catmull_rom(pc->line[4], pc->line[5], pc->line[6], pc->line[7], c + CACHE_BANK);
     pc->cell_u = ju + 1;
     pc->cell_v = jv + 1;
 }
@@ -1071,8 +1097,10 @@ static void cache_build(const mfmc_road_grid *g, size_t ju, size_t jv, mfmc_road
 /* A cubic sum p[i] t^i, its first and second derivative. */
 static inline void cubic3(const double p[4], double t, double *f, double *df, double *ddf)
 {
-    *f = p[0] + t * (p[1] + t * (p[2] + t * p[3]));
-    *df = p[1] + t * (2.0 * p[2] + 3.0 * t * p[3]);
+    /* Estrin's scheme (t^2 beside the linear parts: a shorter chain than Horner's) */
+    double t2 = t * t;
+    *f = (p[0] + t * p[1]) + t2 * (p[2] + t * p[3]);
+    *df = (p[1] + 2.0 * t * p[2]) + 3.0 * t2 * p[3];
     *ddf = 2.0 * p[2] + 6.0 * t * p[3];
 }
 
@@ -1082,6 +1110,7 @@ int mfmc_road__grid_cached(const mfmc_road_grid *g, double x, double y,
 {
     double dx, dy, cs, sn, u, v, fu, fv, tu, tv, p[4], q[4], r[4], zu, zv, zuu, zuv, zvv;
     double rz, drz, ddrz, bk, dbk, ddbk, zz, du2;
+    const float *zr;
     size_t ju, jv, i;
     if (g->cphi || !g->v_uniform || g->interp != MFMC_ROAD_SMOOTH)
         return -1;
@@ -1099,15 +1128,19 @@ int mfmc_road__grid_cached(const mfmc_road_grid *g, double x, double y,
     jv = (size_t)fv;
     tu = fu - (double)ju;
     tv = fv - (double)jv;
-    if (pc->cell_u != ju + 1 || pc->cell_v != jv + 1)
-        cache_build(g, ju, jv, pc);
-    /* along v for each power of tu, then along u (Horner) */
+    zr = g->z + (ju - 1) * g->nv + (jv - 1);
+    if (!cache_holds(g, pc, ju, jv, zr))
+        cache_build(g, ju, jv, zr, pc);
+    /* along v for each power of tu, then along u */
     for (i = 0; i < 4; i++)
         cubic3(pc->coef + 4 * i, tv, &p[i], &q[i], &r[i]);
     cubic3(p, tu, &zz, &zu, &zuu);
-    zv = q[0] + tu * (q[1] + tu * (q[2] + tu * q[3]));
-    zuv = q[1] + tu * (2.0 * q[2] + 3.0 * tu * q[3]);
-    zvv = r[0] + tu * (r[1] + tu * (r[2] + tu * r[3]));
+    {
+        double tu2 = tu * tu;
+        zv = (q[0] + tu * q[1]) + tu2 * (q[2] + tu * q[3]);
+        zuv = (q[1] + 2.0 * tu * q[2]) + 3.0 * tu2 * q[3];
+        zvv = (r[0] + tu * r[1]) + tu2 * (r[2] + tu * r[3]);
+    }
     cubic3(pc->coef + CACHE_REFZ, tu, &rz, &drz, &ddrz);
     cubic3(pc->coef + CACHE_BANK, tu, &bk, &dbk, &ddbk);
     /* from cell coordinates to metres; the reference line's height and banking b(u) v */

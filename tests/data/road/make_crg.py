@@ -153,3 +153,48 @@ head = HEAD.format(what="rough road, KRBI", end_u="10.0", fmt="KRBI",
 head = head.replace("INCREMENT = 0.5\n", "INCREMENT = 0.05\n", 1).replace(
     "U:reference line u,m,0,0.5", "U:reference line u,m,0,0.05")
 write("rough_krbi.crg", head, data)
+
+# the same rough road on a "curved" reference line: a heading channel of zeros, so the
+# surface is the same but the grid takes the curved line's evaluation (nearest segment)
+# and has no tile bounds -- the contact search without any height bound (rows contact
+# 11.x compare the two)
+data = b"".join(struct.pack(">f", x) for r in rough for x in [0.0] + r)
+data += struct.pack(">f", float("nan")) * (((-len(data)) % 80) // 4)
+write("rough_phi_krbi.crg",
+      head.replace("rough road, KRBI", "rough road on a heading channel of zeros, KRBI")
+      .replace("D:long section 1,m\n", "D:reference line phi,rad\nD:long section 1,m\n"),
+      data)
+
+# the quadratic grid on a straight reference line with slope and banking channels (no
+# heading channel): z = quad + the line's height + banking v (rows road 7.9, 8.x)
+bs_rows = [[0.01 + 0.002 * i if i else None, 0.02 - 0.001 * i] + quad_rows[i]
+           for i in range(len(U))]
+write("bank_slope.crg",
+      HEAD.format(what="quadratic grid with slope and banking channels, straight line",
+                  end_u="10.0", extra=UNIFORM_V + "REFERENCE_LINE_START_Z   = 0.25\n",
+                  fmt="LRFI",
+                  channels="D:reference line slope,m/m\nD:reference line banking,m/m\n"
+                  + zchannels(False))
+      + text_rows(bs_rows, 10))
+
+# a 2 cm step at u = 2 m on a 5 cm grid (u 0 ... 4 m, v -0.5 ... 0.5 m), and the same on
+# a heading channel of zeros: where the tyre touches the edge and the flat at once, the
+# search for a second contact restarts (rows contact 11.x)
+SU = [0.05 * i for i in range(81)]
+SV = [-0.5 + 0.05 * j for j in range(21)]
+step = [[0.02 if u >= 2.0 - 1e-9 else 0.0 for v in SV] for u in SU]
+shead = HEAD.format(what="2 cm step, KRBI", end_u="4.0", fmt="KRBI",
+                    extra="LONG_SECTION_V_RIGHT     = -0.5\nLONG_SECTION_V_LEFT      = 0.5\n"
+                          "LONG_SECTION_V_INCREMENT = 0.05\n",
+                    channels="".join("D:long section %d,m\n" % (j + 1) for j in range(21)))
+shead = shead.replace("INCREMENT = 0.5\n", "INCREMENT = 0.05\n", 1).replace(
+    "U:reference line u,m,0,0.5", "U:reference line u,m,0,0.05")
+data = b"".join(struct.pack(">f", x) for r in step for x in r)
+data += struct.pack(">f", float("nan")) * (((-len(data)) % 80) // 4)
+write("step_krbi.crg", shead, data)
+data = b"".join(struct.pack(">f", x) for r in step for x in [0.0] + r)
+data += struct.pack(">f", float("nan")) * (((-len(data)) % 80) // 4)
+write("step_phi_krbi.crg",
+      shead.replace("2 cm step, KRBI", "2 cm step on a heading channel of zeros, KRBI")
+      .replace("D:long section 1,m\n", "D:reference line phi,rad\nD:long section 1,m\n"),
+      data)
