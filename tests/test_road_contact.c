@@ -963,8 +963,7 @@ static void test_friction(void **state)
 /* ---- contact 11.x: the search for a second contact with and without height bounds -------
  * Each road against the same heights on a reference line given by a heading channel of
  * zeros (tests/data/road/rough_phi_krbi.crg, step_phi_krbi.crg): a curved line has no tile
- * bounds
- * (mfmc_road_max_height is HUGE_VAL), so there every contour point of the search is
+ * bounds (mfmc_road_max_height is HUGE_VAL), so there every contour point of the search is
  * evaluated, and no cache (the nearest-segment evaluation, the same surface to rounding).
  * Over random poses (x in the row's range, y within +-0.3 m, camber within +-55 degrees,
  * the centre (0.26 ... 0.32 m) cos(camber) above the road below it -- heavily loaded up to

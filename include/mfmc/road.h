@@ -148,17 +148,17 @@ MFMC_API int mfmc_road_eval(const mfmc_road *road, double x, double y, mfmc_road
 /*
  * A cache for evaluating a road many times near one place (mfmc_road_eval_cached; the
  * contact routine's iterations): the smooth OpenCRG grid cell of the last call, as the
- * polynomials of its cubic Hermite patch, with the node values they were made from (336
- * bytes, the caller's memory; the road stays read-only).  Its members are private.  Zero
- * it before the first use (= {0}, memset); one cache per thread.  It may go from road to
- * road, also to one opened where a freed one was: a cell is used again only when its 16
- * heights and the reference line's values there are the ones it was made from.
+ * polynomials of its cubic Hermite patch (216 bytes, the caller's memory; the road stays
+ * read-only).  Its members are private.  Zero it before the first use (= {0}, memset);
+ * one cache per thread.  It may go from road to road: a cell is used again only for a
+ * road whose 64-bit digest of its grid (heights, reference-line heights and banking,
+ * computed when the file is read) is the one the cell was made from -- the same cell of
+ * the same heights.
  */
 typedef struct mfmc_road_cache {
-    size_t cell_u, cell_v; /* the cell's indices + 1; 0: empty */
-    double coef[24];       /* the polynomials */
-    float node[16];        /* the 4 x 4 heights they were made from */
-    double line[8];        /* and the reference-line heights and banking (4 each) */
+    unsigned long long grid; /* the digest of the grid the cell belongs to */
+    size_t cell_u, cell_v;   /* the cell's indices + 1; 0: empty */
+    double coef[24];         /* the polynomials */
 } mfmc_road_cache;
 
 /*

@@ -49,6 +49,8 @@
 
 enum { CH_Z = 0, CH_PHI, CH_SLOPE, CH_BANK };
 
+static unsigned long long grid_digest(const mfmc_road_grid *g);
+
 typedef struct crg_header {
     double start_u, end_u, inc, start_x, start_y, start_phi, start_z, start_s, start_b;
     double v_right, v_left, v_inc;
@@ -786,6 +788,7 @@ int mfmc_road__read_crg(mfmc_road *r, const char *path, const char *buf, size_t 
             g->max_curv += extra;
         }
     }
+    g->digest = grid_digest(g);
     st = MFMC_OK;
     if (nan_fill || h.opts_lines || h.ignored_keys) {
         size_t o = 0;
@@ -1038,37 +1041,6 @@ static inline void catmull_rom(double z0, double z1, double z2, double z3, doubl
 #define CACHE_REFZ 16
 #define CACHE_BANK 20
 
-/* The reference line's height and banking at the 4 rows ju-1 .. ju+2 (0 without a height
- * channel, the constant banking without a banking channel). */
-static void cache_line(const mfmc_road_grid *g, size_t ju, double line[8])
-{
-    size_t a;
-    for (a = 0; a < 4; a++) {
-        line[a] = g->refz ? g->refz[ju - 1 + a] : 0.0;
-        line[4 + a] = g->bank ? g->bank[ju - 1 + a] : g->bank_const;
-    }
-}
-
-/* Whether the cache holds cell (ju, jv) of this grid: the same cell, made from the same
- * values (zr: its first node). */
-static int cache_holds(const mfmc_road_grid *g, const mfmc_road_cache *pc, size_t ju,
-                       size_t jv, const float *zr)
-{
-    double line[8];
-    size_t a, b;
-    if (pc->cell_u != ju + 1 || pc->cell_v != jv + 1)
-        return 0;
-    for (a = 0; a < 4; a++, zr += g->nv)
-        for (b = 0; b < 4; b++)
-            if (zr[b] != pc->node[4 * a + b])
-                return 0;
-    cache_line(g, ju, line);
-    for (a = 0; a < 8; a++)
-        if (line[a] != pc->line[a])
-            return 0;
-    return 1;
-}
-
 /* The polynomials of cell (ju, jv) (nodes ju-1 .. ju+2, jv-1 .. jv+2 all inside; zr: the
  * first). */
 static void cache_build(const mfmc_road_grid *g, size_t ju, size_t jv, const float *zr,
@@ -1076,22 +1048,65 @@ static void cache_build(const mfmc_road_grid *g, size_t ju, size_t jv, const flo
 {
     double y[4][4], *c = pc->coef;
     size_t a, j;
-    for (a = 0; a < 4; a++, zr += g->nv) {
-        for (j = 0; j < 4; j++)
-            pc->node[4 * a + j] = zr[j];
+    for (a = 0; a < 4; a++, zr += g->nv)
         catmull_rom((double)zr[0], (double)zr[1], (double)zr[2], (double)zr[3], y[a]);
-    }
     for (j = 0; j < 4; j++) {
         double p[4];
         catmull_rom(y[0][j], y[1][j], y[2][j], y[3][j], p);
         for (a = 0; a < 4; a++)
             c[4 * a + j] = p[a];
     }
-    cache_line(g, ju, pc->line);
-    catmull_rom(pc->line[0], pc->line[1], pc->line[2], pc->line[3], c + CACHE_REFZ);
-    catmull_rom(pc->line[4], pc->line[5], pc->line[6], pc->line[7], c + CACHE_BANK);
+    if (g->refz)
+        catmull_rom(g->refz[ju - 1], g->refz[ju], g->refz[ju + 1], g->refz[ju + 2],
+                    c + CACHE_REFZ);
+    else
+        c[CACHE_REFZ] = c[CACHE_REFZ + 1] = c[CACHE_REFZ + 2] = c[CACHE_REFZ + 3] = 0.0;
+    if (g->bank) {
+        catmull_rom(g->bank[ju - 1], g->bank[ju], g->bank[ju + 1], g->bank[ju + 2],
+                    c + CACHE_BANK);
+    } else {
+        c[CACHE_BANK] = g->bank_const;
+        c[CACHE_BANK + 1] = c[CACHE_BANK + 2] = c[CACHE_BANK + 3] = 0.0;
+    }
+    pc->grid = g->digest;
     pc->cell_u = ju + 1;
     pc->cell_v = jv + 1;
+}
+
+/* The grid's digest (mfmc_road_cache): every height, reference-line height and banking
+ * value and the grid's shape, 64 bits at a time through a multiply-xorshift mix. */
+static unsigned long long mix64(unsigned long long h, unsigned long long w)
+{
+    h ^= w + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+    h *= 0xbf58476d1ce4e5b9ull;
+    return h ^ (h >> 31);
+}
+
+static unsigned long long bits_of(double x)
+{
+    unsigned long long u;
+    memcpy(&u, &x, sizeof u);
+    return u;
+}
+
+static unsigned long long grid_digest(const mfmc_road_grid *g)
+{
+    unsigned long long h = mix64(mix64(0x243f6a8885a308d3ull, g->nu), g->nv);
+    size_t i, n = g->nu * g->nv;
+    for (i = 0; i + 1 < n; i += 2) {
+        unsigned int a, b;
+        memcpy(&a, &g->z[i], sizeof a);
+        memcpy(&b, &g->z[i + 1], sizeof b);
+        h = mix64(h, ((unsigned long long)a << 32) | b);
+    }
+    if (i < n) {
+        unsigned int a;
+        memcpy(&a, &g->z[i], sizeof a);
+        h = mix64(h, a);
+    }
+    for (i = 0; i < g->nu; i++)
+        h = mix64(h, (g->refz ? bits_of(g->refz[i]) : 1) ^ (g->bank ? bits_of(g->bank[i]) : 3));
+    return mix64(h, bits_of(g->bank_const));
 }
 
 /* A cubic sum p[i] t^i, its first and second derivative. */
@@ -1129,7 +1144,7 @@ int mfmc_road__grid_cached(const mfmc_road_grid *g, double x, double y,
     tu = fu - (double)ju;
     tv = fv - (double)jv;
     zr = g->z + (ju - 1) * g->nv + (jv - 1);
-    if (!cache_holds(g, pc, ju, jv, zr))
+    if (pc->cell_u != ju + 1 || pc->cell_v != jv + 1 || pc->grid != g->digest)
         cache_build(g, ju, jv, zr, pc);
     /* along v for each power of tu, then along u */
     for (i = 0; i < 4; i++)

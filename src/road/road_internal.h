@@ -35,6 +35,7 @@ typedef struct mfmc_road_grid {
                             row 1), NULL for a straight line */
     double cphi0, sphi0; /* heading of a straight line */
     int interp;         /* mfmc_road_interp */
+    unsigned long long digest; /* of the grid's values (mfmc_road_cache) */
     double max_curv;    /* mfmc_road_max_curvature of the grid */
 } mfmc_road_grid;
 
