@@ -188,11 +188,15 @@ MFMC_API int mfmc_road_height(const mfmc_road *road, double x, double y, double 
 MFMC_API double mfmc_road_max_curvature(const mfmc_road *road);
 
 /* An upper bound on the road's height anywhere within the horizontal distance radius of
- * (x, y) [m]: for an OpenCRG grid on a straight reference line with uniform long sections,
- * from the node heights of the rows involved (plus the overshoot the smooth interpolant can
- * add: 0.28 of their range); HUGE_VAL otherwise (analytic roads, a curved reference line, a
- * NULL road or a non-finite argument).  The contact routine uses it to skip contour points
- * that cannot touch the road. */
+ * (x, y) [m] (radius 0: at the point): for an OpenCRG grid on a straight reference line
+ * with uniform long sections, the largest bound of the tiles of 2 x 2 grid cells that the
+ * square of side 2 radius around (x, y) reaches -- each tile's the largest of the node
+ * heights its cells interpolate (with the reference line's height and banking) plus the
+ * overshoot the smooth interpolant can add (0.28 of their range), computed when the file
+ * is read and kept as floats rounded up (memory: a quarter of the grid's heights, one
+ * float per 4 nodes); HUGE_VAL otherwise (analytic roads, a curved reference line,
+ * non-uniform long sections, a NULL road, a negative or non-finite argument).  The contact
+ * routine uses it to skip contour points that cannot touch the road. */
 MFMC_API double mfmc_road_max_height(const mfmc_road *road, double x, double y,
                                      double radius);
 

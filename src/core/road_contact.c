@@ -16,7 +16,8 @@
  * the road position (x, y) of P.  With n = (-zx, -zy, 1)/|.|, P - A parallel to n reads
  *     R(x, y) = (Ax - x + (Az - z) zx,  Ay - y + (Az - z) zy) = 0,
  * solved by Newton's method with the analytic Jacobian (the road's Hessian and dA/dn,
- * evaluate()) and step halving, started where the contour touches a level road; where
+ * evaluate(); the road through mfmc_road_eval_cached, the iterations mostly staying in one
+ * grid cell) and step halving, started where the contour touches a level road; where
  * that fails (a bilinear road's kinks) a difference-Jacobian / Broyden iteration takes
  * over.  On a plane A does not depend on (x, y), R is linear and one step solves it; then
  * the tangent plane is the plane and everything below is the flat routine.

@@ -35,7 +35,11 @@
  * O(v dphi)).  Bilinear: OpenCRG's evaluation.  Smooth: in each direction the cubic
  * Hermite interpolant with node slopes from the three-point (quadratic) difference
  * (one-sided at the edges), tensor product: C1 with continuous normals, through the same
- * grid values; the reference-line height and the banking use the same u weights.
+ * grid values; the reference-line height and the banking use the same u weights.  The
+ * cached evaluation (mfmc_road_eval_cached) writes the same smooth surface of one interior
+ * cell as polynomials in the cell coordinates (the Catmull-Rom form of those weights) and
+ * keeps them in the caller's cache, keyed by a digest of the grid's values; tiles of 2 x 2
+ * cells hold upper bounds of the height (mfmc_road_max_height).
  */
 #include <math.h>
 #include <stdio.h>
@@ -964,67 +968,6 @@ static size_t cell(const double *g, size_t n, double x, int uniform, double g0, 
     return j;
 }
 
-/*
- * The smooth surface with its derivatives inside a uniform grid, the nodes j-1 .. j+2 of
- * both directions all inside (the Newton iteration's evaluations): the general path below
- * without its clipping, end weights and index tables -- the same operations in the same
- * order, so the same doubles bit for bit (rows road 7.x compare the two).  fu, fv are the
- * grid coordinates (u - u0) / du, (v - v0) / dv, cs, sn the reference line's heading.
- */
-static int smooth_inner(const mfmc_road_grid *g, double fu, double fv, double v, double cs,
-                        double sn, double *z, double *dzdx, double *dzdy, double hs[3])
-{
-    size_t ju = (size_t)fu, jv = (size_t)fv, a;
-    double tu = fu - (double)ju, tv = fv - (double)jv;
-    double wu[4], dwu[4], ddwu[4], wv[4], dwv[4], ddwv[4];
-    double zz = 0.0, zu = 0.0, zv = 0.0, zuu = 0.0, zuv = 0.0, zvv = 0.0;
-    const float *zr = g->z + (ju - 1) * g->nv + (jv - 1);
-    weights_uniform(tu, g->inv_du, 1, wu, dwu, ddwu);
-    weights_uniform(tv, g->inv_dv, 1, wv, dwv, ddwv);
-    for (a = 0; a < 4; a++, zr += g->nv) {
-        double z0 = (double)zr[0], z1 = (double)zr[1], z2 = (double)zr[2], z3 = (double)zr[3];
-        double sr = wv[0] * z0 + wv[1] * z1 + wv[2] * z2 + wv[3] * z3;
-        double sv = dwv[0] * z0 + dwv[1] * z1 + dwv[2] * z2 + dwv[3] * z3;
-        double svv = ddwv[0] * z0 + ddwv[1] * z1 + ddwv[2] * z2 + ddwv[3] * z3;
-        zz += wu[a] * sr;
-        zu += dwu[a] * sr;
-        zv += wu[a] * sv;
-        zuu += ddwu[a] * sr;
-        zuv += dwu[a] * sv;
-        zvv += wu[a] * svv;
-    }
-    if (g->refz) {
-        for (a = 0; a < 4; a++) {
-            zz += wu[a] * g->refz[ju - 1 + a];
-            zu += dwu[a] * g->refz[ju - 1 + a];
-            zuu += ddwu[a] * g->refz[ju - 1 + a];
-        }
-    }
-    {
-        double bk = g->bank_const, dbk = 0.0, ddbk = 0.0;
-        if (g->bank) {
-            bk = 0.0;
-            for (a = 0; a < 4; a++) {
-                bk += wu[a] * g->bank[ju - 1 + a];
-                dbk += dwu[a] * g->bank[ju - 1 + a];
-                ddbk += ddwu[a] * g->bank[ju - 1 + a];
-            }
-        }
-        zz += bk * v;
-        zu += dbk * v;
-        zuu += ddbk * v;
-        zv += bk;
-        zuv += dbk;
-    }
-    *z = zz;
-    *dzdx = zu * cs - zv * sn;
-    *dzdy = zu * sn + zv * cs;
-    hs[0] = zuu * cs * cs - 2.0 * zuv * cs * sn + zvv * sn * sn;
-    hs[1] = (zuu - zvv) * cs * sn + zuv * (cs * cs - sn * sn);
-    hs[2] = zuu * sn * sn + 2.0 * zuv * cs * sn + zvv * cs * cs;
-    return 0;
-}
-
 /* The Catmull-Rom form of the smooth weights (hermite_values): sum_k w_k(t) z[k] over the
  * nodes j-1 .. j+2 as sum_i p[i] t^i. */
 static inline void catmull_rom(double z0, double z1, double z2, double z3, double p[4])
@@ -1208,12 +1151,6 @@ int mfmc_road__grid_eval(const mfmc_road_grid *g, double x, double y, double *z,
         sn = g->sphi[best];
         u = g->u[best - 1] + bt;
         v = -(x - g->px[best - 1]) * sn + (y - g->py[best - 1]) * cs;
-    }
-    if (smooth && g->v_uniform) {
-        double fu = (u - g->u0) * g->inv_du, fv = (v - g->v[0]) * g->inv_dv;
-        if (dzdx && fu >= 1.0 && fu < (double)(g->nu - 2) && fv >= 1.0 &&
-            fv < (double)(g->nv - 2))
-            return smooth_inner(g, fu, fv, v, cs, sn, z, dzdx, dzdy, hs);
     }
     if (!dzdx && smooth && g->v_uniform) {
         /* the height alone inside the grid (the contact routine's many samples): the same

@@ -144,26 +144,37 @@ RU = [0.05 * i for i in range(201)]
 RV = [-1.0 + 0.05 * j for j in range(41)]
 rough = [[0.003 * math.sin(2.0 * u) * math.cos(1.5 * v) + 0.001 * (random.random() - 0.5)
           for v in RV] for u in RU]
-data = b"".join(struct.pack(">f", x) for r in rough for x in r)
-data += struct.pack(">f", float("nan")) * (((-len(data)) % 80) // 4)
-head = HEAD.format(what="rough road, KRBI", end_u="10.0", fmt="KRBI",
-                   extra="LONG_SECTION_V_RIGHT     = -1.0\nLONG_SECTION_V_LEFT      = 1.0\n"
-                         "LONG_SECTION_V_INCREMENT = 0.05\n",
-                   channels="".join("D:long section %d,m\n" % (j + 1) for j in range(41)))
-head = head.replace("INCREMENT = 0.5\n", "INCREMENT = 0.05\n", 1).replace(
-    "U:reference line u,m,0,0.5", "U:reference line u,m,0,0.05")
-write("rough_krbi.crg", head, data)
+def krbi(rows, phi):
+    """The KRBI data of rows (a leading heading channel of zeros when phi), padded to 80."""
+    data = b"".join(struct.pack(">f", x) for r in rows for x in ([0.0] if phi else []) + r)
+    return data + struct.pack(">f", float("nan")) * (((-len(data)) % 80) // 4)
 
-# the same rough road on a "curved" reference line: a heading channel of zeros, so the
+
+def write_with_phi(name, what, head, rows):
+    """name.crg, and name_phi.crg: the same rows on a heading channel of zeros."""
+    write(name + ".crg", head, krbi(rows, False))
+    write(name.replace("_krbi", "_phi_krbi") + ".crg",
+          head.replace(what, what + " on a heading channel of zeros")
+          .replace("D:long section 1,m\n", "D:reference line phi,rad\nD:long section 1,m\n"),
+          krbi(rows, True))
+
+
+def head_5cm(what, end_u, v_right, v_left, nv):
+    """The header of a KRBI grid of 5 cm in both directions."""
+    h = HEAD.format(what=what, end_u=end_u, fmt="KRBI",
+                    extra="LONG_SECTION_V_RIGHT     = %s\nLONG_SECTION_V_LEFT      = %s\n"
+                          "LONG_SECTION_V_INCREMENT = 0.05\n" % (v_right, v_left),
+                    channels="".join("D:long section %d,m\n" % (j + 1) for j in range(nv)))
+    return h.replace("INCREMENT = 0.5\n", "INCREMENT = 0.05\n", 1).replace(
+        "U:reference line u,m,0,0.5", "U:reference line u,m,0,0.05")
+
+
+head = head_5cm("rough road, KRBI", "10.0", "-1.0", "1.0", 41)
+# and the same rough road on a "curved" reference line: a heading channel of zeros, so the
 # surface is the same but the grid takes the curved line's evaluation (nearest segment)
 # and has no tile bounds -- the contact search without any height bound (rows contact
 # 11.x compare the two)
-data = b"".join(struct.pack(">f", x) for r in rough for x in [0.0] + r)
-data += struct.pack(">f", float("nan")) * (((-len(data)) % 80) // 4)
-write("rough_phi_krbi.crg",
-      head.replace("rough road, KRBI", "rough road on a heading channel of zeros, KRBI")
-      .replace("D:long section 1,m\n", "D:reference line phi,rad\nD:long section 1,m\n"),
-      data)
+write_with_phi("rough_krbi", "rough road", head, rough)
 
 # the quadratic grid on a straight reference line with slope and banking channels (no
 # heading channel): z = quad + the line's height + banking v (rows road 7.9, 8.x)
@@ -183,18 +194,5 @@ write("bank_slope.crg",
 SU = [0.05 * i for i in range(81)]
 SV = [-0.5 + 0.05 * j for j in range(21)]
 step = [[0.02 if u >= 2.0 - 1e-9 else 0.0 for v in SV] for u in SU]
-shead = HEAD.format(what="2 cm step, KRBI", end_u="4.0", fmt="KRBI",
-                    extra="LONG_SECTION_V_RIGHT     = -0.5\nLONG_SECTION_V_LEFT      = 0.5\n"
-                          "LONG_SECTION_V_INCREMENT = 0.05\n",
-                    channels="".join("D:long section %d,m\n" % (j + 1) for j in range(21)))
-shead = shead.replace("INCREMENT = 0.5\n", "INCREMENT = 0.05\n", 1).replace(
-    "U:reference line u,m,0,0.5", "U:reference line u,m,0,0.05")
-data = b"".join(struct.pack(">f", x) for r in step for x in r)
-data += struct.pack(">f", float("nan")) * (((-len(data)) % 80) // 4)
-write("step_krbi.crg", shead, data)
-data = b"".join(struct.pack(">f", x) for r in step for x in [0.0] + r)
-data += struct.pack(">f", float("nan")) * (((-len(data)) % 80) // 4)
-write("step_phi_krbi.crg",
-      shead.replace("2 cm step, KRBI", "2 cm step on a heading channel of zeros, KRBI")
-      .replace("D:long section 1,m\n", "D:reference line phi,rad\nD:long section 1,m\n"),
-      data)
+write_with_phi("step_krbi", "2 cm step", head_5cm("2 cm step, KRBI", "4.0", "-0.5", "0.5", 21),
+               step)
