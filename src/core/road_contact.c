@@ -388,6 +388,7 @@ static void rotate_about_axis(const road_problem *pb, const double a[3], double 
 static const double guard_angle[GUARD_N] = {0.1, -0.1, 0.2, -0.2, 0.3, -0.3,
                                             0.4, -0.4, 0.5, -0.5, 0.6, -0.6};
 static const double guard_cos[GUARD_N] = {0.99500416527802582, 0.99500416527802582, 0.98006657784124163, 0.98006657784124163, 0.95533648912560598, 0.95533648912560598, 0.9210609940028851, 0.9210609940028851, 0.87758256189037276, 0.87758256189037276, 0.82533561490967833, 0.82533561490967833};
+#define GUARD_CHORD 0.59104041332267911 /* 2 sin(0.3): the chord of 0.6 rad per radius */
 static const double guard_sin[GUARD_N] = {0.099833416646828155, -0.099833416646828155, 0.19866933079506122, -0.19866933079506122, 0.29552020666133955, -0.29552020666133955, 0.38941834230865052, -0.38941834230865052, 0.47942553860420301, -0.47942553860420301, 0.56464247339503537, -0.56464247339503537};
 
 /* The angle of a contour point around the wheel where the road may hold another contact;
@@ -402,45 +403,46 @@ static const double guard_sin[GUARD_N] = {0.099833416646828155, -0.0998334166468
 static int deeper_angle(const road_problem *pb, const road_state *st, double rho,
                         double *angle, double *tried, int ntried)
 {
-    double best = -HUGE_VAL, q[GUARD_N][3], r2 = 0.0, zmax;
+    /* A - S for the point S rotated by t about the spin axis through O (Rodrigues):
+     * (1 - cos t) w - sin t (e x v), v = A - O, w = v - (e.v) e (v across the axis) */
+    double best = -HUGE_VAL, zmax, w[3], nw, nx;
     axis_rotation rot;
-    int k, found = 0, m;
+    int k, found = 0, m, i;
     rotation_prepare(pb, st->a, &rot);
-    for (k = 0; k < GUARD_N; k++) {
-        double dx, dy;
-        rotation_apply(pb, &rot, guard_cos[k], guard_sin[k], q[k]);
-        dx = q[k][0] - st->a[0];
-        dy = q[k][1] - st->a[1];
-        r2 = dx * dx + dy * dy > r2 ? dx * dx + dy * dy : r2;
-    }
+    for (i = 0; i < 3; i++)
+        w[i] = rot.v[i] - rot.ev * pb->e[i];
+    nw = dot3(st->n, w);
+    nx = dot3(st->n, rot.exv);
     /* An upper bound on the road's height below all of them (mfmc_road_max_height; HUGE_VAL
-     * where the road has none); then, for a point beyond +-0.1 rad it does not reject, the
-     * bound of the point's own tile (the two nearest points are nearly always evaluated).
-     * A point whose gap the road cannot cover even at that height is no candidate, and its
-     * road height is not evaluated.  est <= the bound's est in floating point too (each
+     * where the road has none), within the chord 2 |w| sin(0.3) that a rotation by up to
+     * 0.6 rad moves A; then, for a point beyond +-0.1 rad it does not reject, the bound of
+     * the point's own tile (the two nearest points are nearly always evaluated).  A point
+     * whose gap the road cannot cover even at that height is no candidate, and its road
+     * height is not evaluated.  est <= the bound's est in floating point too (each
      * operation is monotone), so the points skipped are exactly ones the test below would
      * reject: the same result, fewer samples (rows contact 11.x). */
-    zmax = mfmc_road_max_height(pb->road, st->a[0], st->a[1], sqrt(r2));
+    zmax = mfmc_road_max_height(pb->road, st->a[0], st->a[1],
+                                sqrt(dot3(w, w)) * GUARD_CHORD);
     for (k = 0; k < GUARD_N; k++) {
-        double d[3], est, ep, zq, need;
-        int i;
-        for (i = 0; i < 3; i++)
-            d[i] = st->a[i] - q[k][i];
-        ep = rho + dot3(st->n, d);
+        double oc = 1.0 - guard_cos[k], sk = guard_sin[k], q[3], est, ep, zq, need;
+        /* ep = rho + n.(A - S), the contact plane's height above S */
+        ep = rho + (oc * nw - sk * nx);
         need = 0.5 * (rho - ep) + ROAD_DEEPER;
-        if ((zmax - q[k][2]) * st->n[2] - ep <= need)
+        q[2] = st->a[2] - (oc * w[2] - sk * rot.exv[2]);
+        if ((zmax - q[2]) * st->n[2] - ep <= need)
             continue;
         for (m = 0; m < ntried; m++) /* a candidate already tried from this solution */
             if (tried[m] == guard_angle[k])
                 break;
         if (m < ntried)
             continue;
+        q[0] = st->a[0] - (oc * w[0] - sk * rot.exv[0]);
+        q[1] = st->a[1] - (oc * w[1] - sk * rot.exv[1]);
         if (k >= 2 &&
-            (mfmc_road_max_height(pb->road, q[k][0], q[k][1], 0.0) - q[k][2]) * st->n[2] -
-                    ep <= need)
+            (mfmc_road_max_height(pb->road, q[0], q[1], 0.0) - q[2]) * st->n[2] - ep <= need)
             continue;
-        (void)mfmc_road_height(pb->road, q[k][0], q[k][1], &zq);
-        est = (zq - q[k][2]) * st->n[2]; /* exact on the contact plane itself */
+        (void)mfmc_road_height(pb->road, q[0], q[1], &zq);
+        est = (zq - q[2]) * st->n[2]; /* exact on the contact plane itself */
         if (est - ep > need && est > best) {
             best = est;
             *angle = guard_angle[k];
