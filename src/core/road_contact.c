@@ -185,8 +185,8 @@ static double norm2(const double r[2]) { return sqrt(r[0] * r[0] + r[1] * r[1]);
 
 /* The Newton step -J^-1 r of a 2 x 2 system, its length limited to lmax; returns the
  * unlimited length, or -1 when J is singular. */
-static double newton_step(double j00, double j01, double j10, double j11, const double r[2],
-                          double lmax, double *dx, double *dy)
+static inline double newton_step(double j00, double j01, double j10, double j11,
+                                 const double r[2], double lmax, double *dx, double *dy)
 {
     double det = j00 * j11 - j01 * j10, len, id, l2;
     if (!(fabs(det) > 1e-14))
