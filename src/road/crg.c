@@ -1099,8 +1099,13 @@ int mfmc_road__grid_cached(const mfmc_road_grid *g, double x, double y,
         zuv = (q[1] + 2.0 * tu * q[2]) + 3.0 * tu2 * q[3];
         zvv = (r[0] + tu * r[1]) + tu2 * (r[2] + tu * r[3]);
     }
-    cubic3(pc->coef + CACHE_REFZ, tu, &rz, &drz, &ddrz);
-    cubic3(pc->coef + CACHE_BANK, tu, &bk, &dbk, &ddbk);
+    if (g->refz || g->bank) {
+        cubic3(pc->coef + CACHE_REFZ, tu, &rz, &drz, &ddrz);
+        cubic3(pc->coef + CACHE_BANK, tu, &bk, &dbk, &ddbk);
+    } else { /* (what the polynomials 0 and bank_const give) */
+        rz = drz = ddrz = dbk = ddbk = 0.0;
+        bk = g->bank_const;
+    }
     /* from cell coordinates to metres; the reference line's height and banking b(u) v */
     du2 = g->inv_du * g->inv_du;
     *z = zz + rz + bk * v;
