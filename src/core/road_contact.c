@@ -239,8 +239,10 @@ static int newton_exact(const road_problem *pb, double x, double y, road_state *
         if (len < ROAD_STEP_DONE) /* quadratic convergence: P is within ~len of the root */
             return 1;
         /* the last step when quadratic convergence predicts the next one, len^3 / lprev^2,
-         * below 1e-11 m: its point needs no Jacobian (above) */
-        last = lprev > 0.0 && len * len * len < 1e-11 * lprev * lprev;
+         * below 1e-11 m: its point needs no Jacobian (above) -- on a road evaluated
+         * through the cache (elsewhere the test above cannot end the iteration) */
+        last = lprev > 0.0 && len * len * len < 1e-11 * lprev * lprev &&
+               pb->cache->cell_u != 0;
         memcpy(jp, st->j, sizeof jp);
         for (h = 0; h < 6; h++, lam *= 0.5) {
             if (!evaluate_j(pb, st->x + lam * dx, st->y + lam * dy, &tr, !last || h > 0))
