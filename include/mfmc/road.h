@@ -145,6 +145,34 @@ MFMC_API void mfmc_road_free(mfmc_road **road);
  */
 MFMC_API int mfmc_road_eval(const mfmc_road *road, double x, double y, mfmc_road_point *out);
 
+/*
+ * A cache for evaluating a road many times near one place (mfmc_road_eval_cached; the
+ * contact routine's iterations): the smooth OpenCRG grid cell of the last call, as the
+ * polynomials of its cubic Hermite patch (216 bytes, the caller's memory; the road stays
+ * read-only).  Its members are private.  Zero it before the first use (= {0}, memset);
+ * one cache per thread.  It may go from road to road: a cell is used again only for a
+ * road whose 64-bit digest of its grid (heights, reference-line heights and banking,
+ * computed when the file is read) is the one the cell was made from -- the same cell of
+ * the same heights.
+ */
+typedef struct mfmc_road_cache {
+    unsigned long long grid; /* the digest of the grid the cell belongs to */
+    size_t cell_u, cell_v;   /* the cell's indices + 1; 0: empty */
+    double coef[24];         /* the polynomials */
+} mfmc_road_cache;
+
+/*
+ * mfmc_road_eval through a cache: inside a smooth OpenCRG grid on a straight reference line
+ * with uniform long sections (its interior cells, nodes on all sides) the cell's 16
+ * polynomial coefficients are computed when the point enters it and then evaluated
+ * (Estrin's scheme), about half the work of mfmc_road_eval for a point in the same cell;
+ * the values agree with mfmc_road_eval's to rounding (rows road 8.x: 1e-13 relative to the
+ * heights' range and per cell size for the derivatives).  Elsewhere, and for every other
+ * road, it is mfmc_road_eval, bit for bit.  Same returns; cache NULL: MFMC_EINVAL.
+ */
+MFMC_API int mfmc_road_eval_cached(const mfmc_road *road, double x, double y,
+                                   mfmc_road_cache *cache, mfmc_road_point *out);
+
 /* The height alone at (x, y) (cheaper than mfmc_road_eval): MFMC_OK, MFMC_EINVAL or
  * MFMC_EDOMAIN as mfmc_road_eval; Outside the data the border height continues. */
 MFMC_API int mfmc_road_height(const mfmc_road *road, double x, double y, double *z);
@@ -160,11 +188,15 @@ MFMC_API int mfmc_road_height(const mfmc_road *road, double x, double y, double 
 MFMC_API double mfmc_road_max_curvature(const mfmc_road *road);
 
 /* An upper bound on the road's height anywhere within the horizontal distance radius of
- * (x, y) [m]: for an OpenCRG grid on a straight reference line with uniform long sections,
- * from the node heights of the rows involved (plus the overshoot the smooth interpolant can
- * add: 0.28 of their range); HUGE_VAL otherwise (analytic roads, a curved reference line, a
- * NULL road or a non-finite argument).  The contact routine uses it to skip contour points
- * that cannot touch the road. */
+ * (x, y) [m] (radius 0: at the point): for an OpenCRG grid on a straight reference line
+ * with uniform long sections, the largest bound of the tiles of 2 x 2 grid cells that the
+ * square of side 2 radius around (x, y) reaches -- each tile's the largest of the node
+ * heights its cells interpolate (with the reference line's height and banking) plus the
+ * overshoot the smooth interpolant can add (0.28 of their range), computed when the file
+ * is read and kept as floats rounded up (memory: a quarter of the grid's heights, one
+ * float per 4 nodes); HUGE_VAL otherwise (analytic roads, a curved reference line,
+ * non-uniform long sections, a NULL road, a negative or non-finite argument).  The contact
+ * routine uses it to skip contour points that cannot touch the road. */
 MFMC_API double mfmc_road_max_height(const mfmc_road *road, double x, double y,
                                      double radius);
 

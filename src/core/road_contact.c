@@ -16,7 +16,8 @@
  * the road position (x, y) of P.  With n = (-zx, -zy, 1)/|.|, P - A parallel to n reads
  *     R(x, y) = (Ax - x + (Az - z) zx,  Ay - y + (Az - z) zy) = 0,
  * solved by Newton's method with the analytic Jacobian (the road's Hessian and dA/dn,
- * evaluate()) and step halving, started where the contour touches a level road; where
+ * evaluate(); the road through mfmc_road_eval_cached, the iterations mostly staying in one
+ * grid cell) and step halving, started where the contour touches a level road; where
  * that fails (a bilinear road's kinks) a difference-Jacobian / Broyden iteration takes
  * over.  On a plane A does not depend on (x, y), R is linear and one step solves it; then
  * the tangent plane is the plane and everything below is the flat routine.
@@ -38,6 +39,7 @@
 
 #include "mfmc/road.h"
 #include "stages.h"
+#include "vmath.h"
 
 #define ROAD_NEWTON_MAX 40 /* iterations of the contour-parameter restart */
 #define ROAD_FD_MAX 15 /* iterations of the difference-Jacobian fallback: where it is needed
@@ -68,6 +70,7 @@ typedef struct road_problem {
     const mfmc_geometry *g;
     int improved;
     double o[3], e[3];
+    mfmc_road_cache *cache; /* the grid cell of the last evaluation */
 } road_problem;
 
 typedef struct road_state {
@@ -78,7 +81,9 @@ typedef struct road_state {
     double a[3];       /* A(n) */
     double s, c;       /* camber sine and cosine relative to n */
     double xw[3], zc[3];
-    double j[2][2];    /* dR/d(x, y), analytic */
+    double j[2][2];    /* dR/d(x, y), analytic (when has_j) */
+    int has_j;         /* j computed (evaluate's want_j) */
+    int same_cell;     /* the road was evaluated in the grid cell of the evaluation before */
 } road_state;
 
 /* The residual at (x, y) and its Jacobian, filling st; 0 when the spin axis is along the
@@ -91,73 +96,107 @@ typedef struct road_state {
  * from A = O + (vA - d) zc + uA e, zc = (n - (e.n) e) / c and (6.6-6.7): duA = -K ds,
  * dvA = K (s/c) ds with K = a^2 b^2 / (a^2 s^2 + b^2 c^2)^(3/2) (the ellipse), rt (the
  * circle), 0 (the thin disc). */
-static int evaluate(const road_problem *pb, double x, double y, road_state *st)
+static int evaluate_j(const road_problem *pb, double x, double y, road_state *st,
+                      int want_j)
 {
-    double cr[3], ua, va, d, kk, dz;
+    double m[3], cr[3], cm, icm, sm, ua, va, d, kk, dz, vd, sc;
     const mfmc_road_point *p = &st->p;
+    size_t cu = pb->cache->cell_u, cv = pb->cache->cell_v;
     int jj;
-    (void)mfmc_road_eval(pb->road, x, y, &st->p); /* x, y are finite here */
+    /* x, y are finite here; successive evaluations mostly stay in one grid cell, whose
+     * polynomials the cache keeps */
+    (void)mfmc_road_eval_cached(pb->road, x, y, pb->cache, &st->p);
+    st->same_cell = cu != 0 && cu == pb->cache->cell_u && cv == pb->cache->cell_v;
+    st->has_j = want_j;
     st->x = x;
     st->y = y;
     st->n[0] = p->nx;
     st->n[1] = p->ny;
     st->n[2] = p->nz;
-    cross3(pb->e, st->n, cr);
-    st->c = sqrt(dot3(cr, cr));
+    /* the frame from m = (-zx, -zy, 1) = n |m|: xw = e x m / |e x m| and, for the ellipse,
+     * the lowest point (its (ua, va) depend only on the ratio s : c) do not depend on the
+     * normal's length, so they need not wait for its square root and division */
+    m[0] = -p->dzdx;
+    m[1] = -p->dzdy;
+    m[2] = 1.0;
+    cross3(pb->e, m, cr);
+    cm = sqrt(dot3(cr, cr));
+    sm = dot3(pb->e, m);
+    st->c = cm * p->nz;
     if (!(st->c > 1e-9))
         return 0;
-    st->s = dot3(pb->e, st->n);
-    st->xw[0] = cr[0] / st->c;
-    st->xw[1] = cr[1] / st->c;
-    st->xw[2] = cr[2] / st->c;
+    st->s = sm * p->nz;
+    icm = 1.0 / cm;
+    st->xw[0] = cr[0] * icm;
+    st->xw[1] = cr[1] * icm;
+    st->xw[2] = cr[2] * icm;
     cross3(st->xw, pb->e, st->zc);
-    d = mfmc_contact_lowest_point(pb->g, pb->improved, st->s, st->c, &ua, &va);
+    if (pb->improved) {
+        /* the radius of curvature for the unnormalised (s, c) = |m| (s, c) is the true one
+         * over |m|^3 */
+        double lm = sqrt(1.0 + p->dzdx * p->dzdx + p->dzdy * p->dzdy);
+        d = mfmc_contact_lowest_point(pb->g, 1, sm, cm, &ua, &va, &kk);
+        kk *= lm * lm * lm;
+    } else {
+        d = mfmc_contact_lowest_point(pb->g, 0, st->s, st->c, &ua, &va, &kk);
+    }
     st->a[0] = pb->o[0] + (va - d) * st->zc[0] + ua * pb->e[0];
     st->a[1] = pb->o[1] + (va - d) * st->zc[1] + ua * pb->e[1];
     st->a[2] = pb->o[2] + (va - d) * st->zc[2] + ua * pb->e[2];
     dz = st->a[2] - p->z;
     st->r[0] = st->a[0] - x + dz * p->dzdx;
     st->r[1] = st->a[1] - y + dz * p->dzdy;
-    if (pb->improved) {
-        double a2 = pb->g->a * pb->g->a, b2 = pb->g->b * pb->g->b;
-        double nn = sqrt(a2 * st->s * st->s + b2 * st->c * st->c);
-        kk = a2 * b2 / (nn * nn * nn);
-    } else {
-        kk = pb->g->rt;
-    }
-    for (jj = 0; jj < 2; jj++) {
-        double hx = jj == 0 ? p->dzdxx : p->dzdxy, hy = jj == 0 ? p->dzdxy : p->dzdyy;
-        double gj = jj == 0 ? p->dzdx : p->dzdy;
-        double gh = p->dzdx * hx + p->dzdy * hy, dn[3], da[3], ds, dzc;
-        int i;
-        dn[0] = -p->nz * hx - p->nz * p->nz * gh * st->n[0];
-        dn[1] = -p->nz * hy - p->nz * p->nz * gh * st->n[1];
-        dn[2] = -p->nz * p->nz * gh * st->n[2];
-        ds = dot3(pb->e, dn);
-        dzc = dot3(st->zc, dn);
-        for (i = 0; i < 3; i++)
-            da[i] = kk * ds * (st->s / st->c) * st->zc[i] - kk * ds * pb->e[i] +
-                    (va - d) * (dn[i] - ds * pb->e[i] - dzc * st->zc[i]) / st->c;
-        st->j[0][jj] = da[0] - (jj == 0 ? 1.0 : 0.0) + (da[2] - gj) * p->dzdx + dz * hx;
-        st->j[1][jj] = da[1] - (jj == 1 ? 1.0 : 0.0) + (da[2] - gj) * p->dzdy + dz * hy;
+    if (!want_j)
+        return 1;
+    /* the Jacobian only steers the iteration (the solution is where R = 0): its factors
+     * 1 / c are taken once */
+    vd = (va - d) / st->c;
+    sc = sm * icm;
+    {
+        double nz2 = p->nz * p->nz;
+        for (jj = 0; jj < 2; jj++) {
+            double hx = jj == 0 ? p->dzdxx : p->dzdxy, hy = jj == 0 ? p->dzdxy : p->dzdyy;
+            double gj = jj == 0 ? p->dzdx : p->dzdy;
+            double gh = p->dzdx * hx + p->dzdy * hy, dn[3], da[3], ds, dzc, k1, k2;
+            int i;
+            dn[0] = -p->nz * hx - nz2 * gh * st->n[0];
+            dn[1] = -p->nz * hy - nz2 * gh * st->n[1];
+            dn[2] = -nz2 * gh * st->n[2];
+            ds = dot3(pb->e, dn);
+            dzc = dot3(st->zc, dn);
+            k2 = kk * ds;
+            k1 = k2 * sc;
+            for (i = 0; i < 3; i++)
+                da[i] = k1 * st->zc[i] - k2 * pb->e[i] +
+                        vd * (dn[i] - ds * pb->e[i] - dzc * st->zc[i]);
+            st->j[0][jj] = da[0] - (jj == 0 ? 1.0 : 0.0) + (da[2] - gj) * p->dzdx + dz * hx;
+            st->j[1][jj] = da[1] - (jj == 1 ? 1.0 : 0.0) + (da[2] - gj) * p->dzdy + dz * hy;
+        }
     }
     return 1;
+}
+
+static int evaluate(const road_problem *pb, double x, double y, road_state *st)
+{
+    return evaluate_j(pb, x, y, st, 1);
 }
 
 static double norm2(const double r[2]) { return sqrt(r[0] * r[0] + r[1] * r[1]); }
 
 /* The Newton step -J^-1 r of a 2 x 2 system, its length limited to lmax; returns the
  * unlimited length, or -1 when J is singular. */
-static double newton_step(double j00, double j01, double j10, double j11, const double r[2],
-                          double lmax, double *dx, double *dy)
+static inline double newton_step(double j00, double j01, double j10, double j11,
+                                 const double r[2], double lmax, double *dx, double *dy)
 {
-    double det = j00 * j11 - j01 * j10, len;
+    double det = j00 * j11 - j01 * j10, len, id, l2;
     if (!(fabs(det) > 1e-14))
         return -1.0;
-    *dx = -(j11 * r[0] - j01 * r[1]) / det;
-    *dy = -(-j10 * r[0] + j00 * r[1]) / det;
-    len = sqrt(*dx * *dx + *dy * *dy);
-    if (len > lmax) {
+    id = 1.0 / det;
+    *dx = -(j11 * r[0] - j01 * r[1]) * id;
+    *dy = -(-j10 * r[0] + j00 * r[1]) * id;
+    l2 = *dx * *dx + *dy * *dy;
+    len = sqrt(l2);
+    if (l2 > lmax * lmax) { /* (the next point need not wait for the square root) */
         *dx *= lmax / len;
         *dy *= lmax / len;
     }
@@ -170,23 +209,43 @@ static double newton_step(double j00, double j01, double j10, double j11, const 
 static int newton_exact(const road_problem *pb, double x, double y, road_state *st,
                         int *iters)
 {
+    double jp[2][2] = {{0.0, 0.0}, {0.0, 0.0}}, lprev = 0.0;
     int k;
     if (!evaluate(pb, x, y, st))
         return -1;
     for (k = 0; k < 12; k++) {
         road_state tr;
         double dx = 0.0, dy = 0.0, len, lam = 1.0, nr = norm2(st->r);
-        int h, accepted = 0;
+        int h, accepted = 0, last;
         if (nr < ROAD_TOL)
             return 1;
+        if (!st->has_j) {
+            /* the point of a step predicted to be the last, evaluated without its
+             * Jacobian: within the grid cell of the one before the Jacobian changes by
+             * ~1e-5 over such a step, so the step it would give is the one the previous
+             * Jacobian gives to that order -- below a tenth of ROAD_STEP_DONE the test
+             * below would end here too; otherwise the Jacobian after all */
+            double ex, ey, le = newton_step(jp[0][0], jp[0][1], jp[1][0], jp[1][1], st->r,
+                                            ROAD_STEP_MAX, &ex, &ey);
+            if (st->same_cell && le >= 0.0 && le < 0.1 * ROAD_STEP_DONE)
+                return 1;
+            if (!evaluate(pb, st->x, st->y, st))
+                return -1;
+        }
         len = newton_step(st->j[0][0], st->j[0][1], st->j[1][0], st->j[1][1], st->r,
                           ROAD_STEP_MAX, &dx, &dy);
         if (len < 0.0)
             return 0;
         if (len < ROAD_STEP_DONE) /* quadratic convergence: P is within ~len of the root */
             return 1;
+        /* the last step when quadratic convergence predicts the next one, len^3 / lprev^2,
+         * below 1e-11 m: its point needs no Jacobian (above) -- on a road evaluated
+         * through the cache (elsewhere the test above cannot end the iteration) */
+        last = lprev > 0.0 && len * len * len < 1e-11 * lprev * lprev &&
+               pb->cache->cell_u != 0;
+        memcpy(jp, st->j, sizeof jp);
         for (h = 0; h < 6; h++, lam *= 0.5) {
-            if (!evaluate(pb, st->x + lam * dx, st->y + lam * dy, &tr))
+            if (!evaluate_j(pb, st->x + lam * dx, st->y + lam * dy, &tr, !last || h > 0))
                 return -1;
             if (norm2(tr.r) < nr) {
                 accepted = 1;
@@ -197,7 +256,10 @@ static int newton_exact(const road_problem *pb, double x, double y, road_state *
         if (!accepted)
             return nr < 1e3 * ROAD_TOL ? 1 : 0;
         *st = tr;
+        lprev = len;
     }
+    if (!st->has_j && !evaluate(pb, st->x, st->y, st))
+        return -1;
     return norm2(st->r) < ROAD_TOL;
 }
 
@@ -288,17 +350,38 @@ static double penetration(const road_state *st)
     return dot3(st->n, d);
 }
 
+/* A point's rotation about the spin axis through O (Rodrigues' formula): its offset
+ * v = a - O, e x v and e.v, computed once for all the angles it is rotated by. */
+typedef struct axis_rotation {
+    double v[3], exv[3], ev;
+} axis_rotation;
+
+static void rotation_prepare(const road_problem *pb, const double a[3], axis_rotation *r)
+{
+    int i;
+    for (i = 0; i < 3; i++)
+        r->v[i] = a[i] - pb->o[i];
+    r->ev = dot3(pb->e, r->v);
+    cross3(pb->e, r->v, r->exv);
+}
+
+/* The prepared point rotated by the angle of cosine c and sine s. */
+static inline void rotation_apply(const road_problem *pb, const axis_rotation *r, double c,
+                                  double s, double q[3])
+{
+    int i;
+    for (i = 0; i < 3; i++)
+        q[i] = pb->o[i] + r->v[i] * c + r->exv[i] * s + pb->e[i] * r->ev * (1.0 - c);
+}
+
 /* The contour point A rotated about the spin axis through O by the angle of cosine c and
- * sine s (Rodrigues' formula). */
+ * sine s. */
 static void rotate_about_axis(const road_problem *pb, const double a[3], double c, double s,
                               double q[3])
 {
-    double v[3] = {a[0] - pb->o[0], a[1] - pb->o[1], a[2] - pb->o[2]}, exv[3];
-    double ev = dot3(pb->e, v);
-    int i;
-    cross3(pb->e, v, exv);
-    for (i = 0; i < 3; i++)
-        q[i] = pb->o[i] + v[i] * c + exv[i] * s + pb->e[i] * ev * (1.0 - c);
+    axis_rotation r;
+    rotation_prepare(pb, a, &r);
+    rotation_apply(pb, &r, c, s, q);
 }
 
 /* The contour points around the wheel that are compared with the road: angles about the
@@ -307,6 +390,7 @@ static void rotate_about_axis(const road_problem *pb, const double a[3], double 
 static const double guard_angle[GUARD_N] = {0.1, -0.1, 0.2, -0.2, 0.3, -0.3,
                                             0.4, -0.4, 0.5, -0.5, 0.6, -0.6};
 static const double guard_cos[GUARD_N] = {0.99500416527802582, 0.99500416527802582, 0.98006657784124163, 0.98006657784124163, 0.95533648912560598, 0.95533648912560598, 0.9210609940028851, 0.9210609940028851, 0.87758256189037276, 0.87758256189037276, 0.82533561490967833, 0.82533561490967833};
+#define GUARD_CHORD 0.59104041332267911 /* 2 sin(0.3): the chord of 0.6 rad per radius */
 static const double guard_sin[GUARD_N] = {0.099833416646828155, -0.099833416646828155, 0.19866933079506122, -0.19866933079506122, 0.29552020666133955, -0.29552020666133955, 0.38941834230865052, -0.38941834230865052, 0.47942553860420301, -0.47942553860420301, 0.56464247339503537, -0.56464247339503537};
 
 /* The angle of a contour point around the wheel where the road may hold another contact;
@@ -321,37 +405,47 @@ static const double guard_sin[GUARD_N] = {0.099833416646828155, -0.0998334166468
 static int deeper_angle(const road_problem *pb, const road_state *st, double rho,
                         double *angle, double *tried, int ntried)
 {
-    double best = -HUGE_VAL, q[GUARD_N][3], r2 = 0.0, zmax;
-    int k, found = 0, m;
-    for (k = 0; k < GUARD_N; k++) {
-        double dx, dy;
-        rotate_about_axis(pb, st->a, guard_cos[k], guard_sin[k], q[k]);
-        dx = q[k][0] - st->a[0];
-        dy = q[k][1] - st->a[1];
-        r2 = dx * dx + dy * dy > r2 ? dx * dx + dy * dy : r2;
-    }
+    /* A - S for the point S rotated by t about the spin axis through O (Rodrigues):
+     * (1 - cos t) w - sin t (e x v), v = A - O, w = v - (e.v) e (v across the axis) */
+    double best = -HUGE_VAL, zmax, w[3], nw, nx;
+    axis_rotation rot;
+    int k, found = 0, m, i;
+    rotation_prepare(pb, st->a, &rot);
+    for (i = 0; i < 3; i++)
+        w[i] = rot.v[i] - rot.ev * pb->e[i];
+    nw = dot3(st->n, w);
+    nx = dot3(st->n, rot.exv);
     /* An upper bound on the road's height below all of them (mfmc_road_max_height; HUGE_VAL
-     * where the road has none): a point whose gap the road cannot cover even at that
-     * height is no candidate, and its road height is not evaluated.  est <= the bound's
-     * est in floating point too (each operation is monotone), so the points skipped are
-     * exactly ones the test below would reject: the same result, fewer samples. */
-    zmax = mfmc_road_max_height(pb->road, st->a[0], st->a[1], sqrt(r2));
+     * where the road has none), within the chord 2 |w| sin(0.3) that a rotation by up to
+     * 0.6 rad moves A; then, for a point beyond +-0.1 rad it does not reject, the bound of
+     * the point's own tile (the two nearest points are nearly always evaluated).  A point
+     * whose gap the road cannot cover even at that height is no candidate, and its road
+     * height is not evaluated.  est <= the bound's est in floating point too (each
+     * operation is monotone), so the points skipped are exactly ones the test below would
+     * reject: the same result, fewer samples (rows contact 11.x). */
+    zmax = mfmc_road_max_height(pb->road, st->a[0], st->a[1],
+                                sqrt(dot3(w, w)) * GUARD_CHORD);
     for (k = 0; k < GUARD_N; k++) {
-        double d[3], est, ep, zq;
-        int i;
-        for (i = 0; i < 3; i++)
-            d[i] = st->a[i] - q[k][i];
-        ep = rho + dot3(st->n, d);
-        if ((zmax - q[k][2]) * st->n[2] - ep <= 0.5 * (rho - ep) + ROAD_DEEPER)
+        double oc = 1.0 - guard_cos[k], sk = guard_sin[k], q[3], est, ep, zq, need;
+        /* ep = rho + n.(A - S), the contact plane's height above S */
+        ep = rho + (oc * nw - sk * nx);
+        need = 0.5 * (rho - ep) + ROAD_DEEPER;
+        q[2] = st->a[2] - (oc * w[2] - sk * rot.exv[2]);
+        if ((zmax - q[2]) * st->n[2] - ep <= need)
             continue;
         for (m = 0; m < ntried; m++) /* a candidate already tried from this solution */
             if (tried[m] == guard_angle[k])
                 break;
         if (m < ntried)
             continue;
-        (void)mfmc_road_height(pb->road, q[k][0], q[k][1], &zq);
-        est = (zq - q[k][2]) * st->n[2]; /* exact on the contact plane itself */
-        if (est - ep > 0.5 * (rho - ep) + ROAD_DEEPER && est > best) {
+        q[0] = st->a[0] - (oc * w[0] - sk * rot.exv[0]);
+        q[1] = st->a[1] - (oc * w[1] - sk * rot.exv[1]);
+        if (k >= 2 &&
+            (mfmc_road_max_height(pb->road, q[0], q[1], 0.0) - q[2]) * st->n[2] - ep <= need)
+            continue;
+        (void)mfmc_road_height(pb->road, q[0], q[1], &zq);
+        est = (zq - q[2]) * st->n[2]; /* exact on the contact plane itself */
+        if (est - ep > need && est > best) {
             best = est;
             *angle = guard_angle[k];
             found = 1;
@@ -548,7 +642,7 @@ static int restart(const road_problem *pb, const road_state *st, double th, road
         rotate_about_axis(pb, st->a, cos(th), sin(th), q);
         return newton(pb, q[0], q[1], alt, iters) >= 0;
     }
-    f.d = mfmc_contact_lowest_point(pb->g, pb->improved, st->s, st->c, &ua, &va);
+    f.d = mfmc_contact_lowest_point(pb->g, pb->improved, st->s, st->c, &ua, &va, NULL);
     for (i = 0; i < 3; i++) {
         f.w1[i] = st->xw[i];
         f.w2[i] = -st->zc[i];
@@ -584,9 +678,12 @@ static int find_contact(mfmc_tyre *t, const mfmc_road *road, const mfmc_options 
 {
     road_problem pb;
     road_state st;
+    mfmc_road_cache cache;
     double yw[3];
     int conv, iters = 0, restarts, flags = 0, i;
 
+    memset(&cache, 0, sizeof cache);
+    pb.cache = &cache;
     pb.road = road;
     pb.g = s->model == MFMC_MODEL_STANDARD ? &t->g_std : &t->g;
     pb.improved = s->model == MFMC_MODEL_IMPROVED;
@@ -601,7 +698,7 @@ static int find_contact(mfmc_tyre *t, const mfmc_road *road, const mfmc_options 
         double cz = sqrt(pb.e[0] * pb.e[0] + pb.e[1] * pb.e[1]), x0 = pb.o[0], y0 = pb.o[1];
         if (cz > 1e-9) {
             double ua, va, d = mfmc_contact_lowest_point(pb.g, pb.improved, pb.e[2], cz, &ua,
-                                                         &va);
+                                                         &va, NULL);
             /* zc = (z - (e.z) e) / |e x z|: its x, y components */
             double zx = -pb.e[2] * pb.e[0] / cz, zy = -pb.e[2] * pb.e[1] / cz;
             x0 += (va - d) * zx + ua * pb.e[0];
@@ -666,7 +763,7 @@ static int find_contact(mfmc_tyre *t, const mfmc_road *road, const mfmc_options 
         double d[3] = {pb.o[0] - st.x, pb.o[1] - st.y, pb.o[2] - st.p.z};
         c->h = dot3(st.n, d);
     }
-    c->gamma = atan2(st.s, st.c);
+    c->gamma = vm_atan(st.s / st.c); /* = atan2(s, c): c > 1e-9 (evaluate) */
     c->vx = dot3(in->velocity, st.xw);
     c->vy = dot3(in->velocity, yw);
     c->dhdt = dot3(in->velocity, st.n);

@@ -35,7 +35,11 @@
  * O(v dphi)).  Bilinear: OpenCRG's evaluation.  Smooth: in each direction the cubic
  * Hermite interpolant with node slopes from the three-point (quadratic) difference
  * (one-sided at the edges), tensor product: C1 with continuous normals, through the same
- * grid values; the reference-line height and the banking use the same u weights.
+ * grid values; the reference-line height and the banking use the same u weights.  The
+ * cached evaluation (mfmc_road_eval_cached) writes the same smooth surface of one interior
+ * cell as polynomials in the cell coordinates (the Catmull-Rom form of those weights) and
+ * keeps them in the caller's cache, keyed by a digest of the grid's values; tiles of 2 x 2
+ * cells hold upper bounds of the height (mfmc_road_max_height).
  */
 #include <math.h>
 #include <stdio.h>
@@ -48,6 +52,8 @@
 #define MAX_GRID ((size_t)1 << 30)
 
 enum { CH_Z = 0, CH_PHI, CH_SLOPE, CH_BANK };
+
+static unsigned long long grid_digest(const mfmc_road_grid *g);
 
 typedef struct crg_header {
     double start_u, end_u, inc, start_x, start_y, start_phi, start_z, start_s, start_b;
@@ -470,10 +476,10 @@ int mfmc_road__read_crg(mfmc_road *r, const char *path, const char *buf, size_t 
         fail(errbuf, errlen, st, path, 0, "grid too large (more than 2^30 values)");
         goto out;
     }
-    /* storage: doubles u, refz, bank, px, py, cphi, sphi, rmax, rmin (nu each), v (nv);
-     * floats z */
-    nd = 9 * nu + nv;
-    total = nd * sizeof(double) + nu * nv * sizeof(float);
+    /* storage: doubles u, refz, bank, px, py, cphi, sphi (nu each), v (nv); floats z, then
+     * the tile bounds (mfmc_road_max_height: (nu / 2) (nv / 2) floats, 1/4 of z) */
+    nd = 7 * nu + nv;
+    total = nd * sizeof(double) + (nu * nv + (nu / 2) * (nv / 2)) * sizeof(float);
     r->block = mfmc_road__realloc(a, NULL, 0, total);
     row = mfmc_road__realloc(a, NULL, 0, h.nch * sizeof *row);
     if (!r->block || !row) {
@@ -489,10 +495,11 @@ int mfmc_road__read_crg(mfmc_road *r, const char *path, const char *buf, size_t 
     g->py = dp + 4 * nu;
     g->cphi = dp + 5 * nu;
     g->sphi = dp + 6 * nu;
-    g->rmax = dp + 7 * nu;
-    g->rmin = dp + 8 * nu;
-    g->v = dp + 9 * nu;
+    g->v = dp + 7 * nu;
     g->z = (float *)(dp + nd);
+    g->tile = g->z + nu * nv;
+    g->ntu = nu / 2;
+    g->ntv = nv / 2;
     g->nu = nu;
     g->nv = nv;
     g->u0 = h.start_u;
@@ -700,17 +707,39 @@ int mfmc_road__read_crg(mfmc_road *r, const char *path, const char *buf, size_t 
             g->bank = NULL;
         g->bank_const = h.start_b;
     }
-    /* each row's node heights' range (mfmc_road_max_height) */
-    for (i = 0; i < nu; i++) {
-        double hi = -HUGE_VAL, lo = HUGE_VAL, b = g->bank ? g->bank[i] : g->bank_const;
-        double rz = g->refz ? g->refz[i] : 0.0;
-        for (j = 0; j < nv; j++) {
-            double zn = (double)g->z[i * nv + j] + rz + b * g->v[j];
-            hi = zn > hi ? zn : hi;
-            lo = zn < lo ? zn : lo;
-        }
-        g->rmax[i] = hi;
-        g->rmin[i] = lo;
+    /* the tile bounds (mfmc_road_max_height): a height inside cell j interpolates the nodes
+     * j-1 .. j+2 of each direction, N = z + refz(u) + banking(u) v, as sum W N with sum W = 1
+     * (the weights reproduce constants and v); the cubic weights of one direction have
+     * negative parts of at most t (1 - t) / 2 <= 1/8 (also with the one-sided end slopes),
+     * so sum |W| <= 1.25^2 and the negative weights add at most (1.25^2 - 1) / 2 = 0.28125
+     * of the nodes' range (bilinear: none).  Over the 5 x 5 nodes of a tile's 2 x 2 cells,
+     * plus 1e-12 (1 + |max|) for the rounding of an evaluation, rounded up to a float. */
+    if (g->cphi || !g->v_uniform) {
+        g->tile = NULL;
+    } else {
+        double over = interp == MFMC_ROAD_SMOOTH ? 0.28125 : 0.0;
+        size_t p, q;
+        for (p = 0; p < g->ntu; p++)
+            for (q = 0; q < g->ntv; q++) {
+                size_t i0 = 2 * p >= 1 ? 2 * p - 1 : 0, i1 = 2 * p + 3 < nu ? 2 * p + 3 : nu - 1;
+                size_t j0 = 2 * q >= 1 ? 2 * q - 1 : 0, j1 = 2 * q + 3 < nv ? 2 * q + 3 : nv - 1;
+                double hi = -HUGE_VAL, lo = HUGE_VAL, bound;
+                float f;
+                for (i = i0; i <= i1; i++) {
+                    double b = g->bank ? g->bank[i] : g->bank_const;
+                    double rz = g->refz ? g->refz[i] : 0.0;
+                    for (j = j0; j <= j1; j++) {
+                        double zn = (double)g->z[i * nv + j] + rz + b * g->v[j];
+                        hi = zn > hi ? zn : hi;
+                        lo = zn < lo ? zn : lo;
+                    }
+                }
+                bound = hi + over * (hi - lo) + 1e-12 * (1.0 + fabs(hi));
+                f = (float)bound;
+                if ((double)f < bound)
+                    f = nextafterf(f, HUGE_VALF);
+                g->tile[p * g->ntv + q] = f;
+            }
     }
     /* the curvature bound (mfmc_road_max_curvature): the Hermite interpolant's second
      * derivative at a cell end is 2 D(k) - D(k+1) in second differences D, so at most 3
@@ -763,6 +792,7 @@ int mfmc_road__read_crg(mfmc_road *r, const char *path, const char *buf, size_t 
             g->max_curv += extra;
         }
     }
+    g->digest = grid_digest(g);
     st = MFMC_OK;
     if (nan_fill || h.opts_lines || h.ignored_keys) {
         size_t o = 0;
@@ -886,7 +916,7 @@ static void hermite_values(double t, double w[4])
 
 /* The same weights on a uniform grid away from its ends (nodes j-1 .. j+2 all inside):
  * the node slopes are central differences, (z[k+1] - z[k-1]) / 2h, so no division. */
-static void weights_uniform(double t, double inv_h, int smooth, double w[4], double dw[4],
+static inline void weights_uniform(double t, double inv_h, int smooth, double w[4], double dw[4],
                             double ddw[4])
 {
     ddw[0] = ddw[1] = ddw[2] = ddw[3] = 0.0;
@@ -936,6 +966,160 @@ static size_t cell(const double *g, size_t n, double x, int uniform, double g0, 
         j = lo;
     }
     return j;
+}
+
+/* The Catmull-Rom form of the smooth weights (hermite_values): sum_k w_k(t) z[k] over the
+ * nodes j-1 .. j+2 as sum_i p[i] t^i. */
+static inline void catmull_rom(double z0, double z1, double z2, double z3, double p[4])
+{
+    p[0] = z1;
+    p[1] = 0.5 * (z2 - z0);
+    p[2] = z0 - 2.5 * z1 + 2.0 * z2 - 0.5 * z3;
+    p[3] = 0.5 * (z3 - z0) + 1.5 * (z1 - z2);
+}
+
+/* The cache's polynomials (mfmc_road_cache.coef): the height sum c[4 i + j] tu^i tv^j
+ * over the cell's coordinates tu, tv in [0, 1), then the reference-line height and the
+ * banking as sums of tu^i. */
+#define CACHE_REFZ 16
+#define CACHE_BANK 20
+
+/* The polynomials of cell (ju, jv) (nodes ju-1 .. ju+2, jv-1 .. jv+2 all inside; zr: the
+ * first). */
+static void cache_build(const mfmc_road_grid *g, size_t ju, size_t jv, const float *zr,
+                        mfmc_road_cache *pc)
+{
+    double y[4][4], *c = pc->coef;
+    size_t a, j;
+    for (a = 0; a < 4; a++, zr += g->nv)
+        catmull_rom((double)zr[0], (double)zr[1], (double)zr[2], (double)zr[3], y[a]);
+    for (j = 0; j < 4; j++) {
+        double p[4];
+        catmull_rom(y[0][j], y[1][j], y[2][j], y[3][j], p);
+        for (a = 0; a < 4; a++)
+            c[4 * a + j] = p[a];
+    }
+    if (g->refz)
+        catmull_rom(g->refz[ju - 1], g->refz[ju], g->refz[ju + 1], g->refz[ju + 2],
+                    c + CACHE_REFZ);
+    else
+        c[CACHE_REFZ] = c[CACHE_REFZ + 1] = c[CACHE_REFZ + 2] = c[CACHE_REFZ + 3] = 0.0;
+    if (g->bank) {
+        catmull_rom(g->bank[ju - 1], g->bank[ju], g->bank[ju + 1], g->bank[ju + 2],
+                    c + CACHE_BANK);
+    } else {
+        c[CACHE_BANK] = g->bank_const;
+        c[CACHE_BANK + 1] = c[CACHE_BANK + 2] = c[CACHE_BANK + 3] = 0.0;
+    }
+    pc->grid = g->digest;
+    pc->cell_u = ju + 1;
+    pc->cell_v = jv + 1;
+}
+
+/* The grid's digest (mfmc_road_cache): every height, reference-line height and banking
+ * value and the grid's shape, 64 bits at a time through a multiply-xorshift mix. */
+static unsigned long long mix64(unsigned long long h, unsigned long long w)
+{
+    h ^= w + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+    h *= 0xbf58476d1ce4e5b9ull;
+    return h ^ (h >> 31);
+}
+
+static unsigned long long bits_of(double x)
+{
+    unsigned long long u;
+    memcpy(&u, &x, sizeof u);
+    return u;
+}
+
+static unsigned long long grid_digest(const mfmc_road_grid *g)
+{
+    unsigned long long h = mix64(mix64(0x243f6a8885a308d3ull, g->nu), g->nv);
+    size_t i, n = g->nu * g->nv;
+    for (i = 0; i + 1 < n; i += 2) {
+        unsigned int a, b;
+        memcpy(&a, &g->z[i], sizeof a);
+        memcpy(&b, &g->z[i + 1], sizeof b);
+        h = mix64(h, ((unsigned long long)a << 32) | b);
+    }
+    if (i < n) {
+        unsigned int a;
+        memcpy(&a, &g->z[i], sizeof a);
+        h = mix64(h, a);
+    }
+    for (i = 0; i < g->nu; i++)
+        h = mix64(h, (g->refz ? bits_of(g->refz[i]) : 1) ^ (g->bank ? bits_of(g->bank[i]) : 3));
+    return mix64(h, bits_of(g->bank_const));
+}
+
+/* A cubic sum p[i] t^i, its first and second derivative. */
+static inline void cubic3(const double p[4], double t, double *f, double *df, double *ddf)
+{
+    /* Estrin's scheme (t^2 beside the linear parts: a shorter chain than Horner's) */
+    double t2 = t * t;
+    *f = (p[0] + t * p[1]) + t2 * (p[2] + t * p[3]);
+    *df = (p[1] + 2.0 * t * p[2]) + 3.0 * t2 * p[3];
+    *ddf = 2.0 * p[2] + 6.0 * t * p[3];
+}
+
+int mfmc_road__grid_cached(const mfmc_road_grid *g, double x, double y,
+                           mfmc_road_cache *pc, double *z, double *dzdx, double *dzdy,
+                           double hs[3])
+{
+    double dx, dy, cs, sn, u, v, fu, fv, tu, tv, p[4], q[4], r[4], zu, zv, zuu, zuv, zvv;
+    double rz, drz, ddrz, bk, dbk, ddbk, zz, du2;
+    const float *zr;
+    size_t ju, jv, i;
+    if (g->cphi || !g->v_uniform || g->interp != MFMC_ROAD_SMOOTH)
+        return -1;
+    dx = x - g->px[0];
+    dy = y - g->py[0];
+    cs = g->cphi0;
+    sn = g->sphi0;
+    u = g->u0 + dx * cs + dy * sn;
+    v = -dx * sn + dy * cs;
+    fu = (u - g->u0) * g->inv_du;
+    fv = (v - g->v[0]) * g->inv_dv;
+    if (!(fu >= 1.0 && fu < (double)(g->nu - 2) && fv >= 1.0 && fv < (double)(g->nv - 2)))
+        return -1;
+    ju = (size_t)fu;
+    jv = (size_t)fv;
+    tu = fu - (double)ju;
+    tv = fv - (double)jv;
+    zr = g->z + (ju - 1) * g->nv + (jv - 1);
+    if (pc->cell_u != ju + 1 || pc->cell_v != jv + 1 || pc->grid != g->digest)
+        cache_build(g, ju, jv, zr, pc);
+    /* along v for each power of tu, then along u */
+    for (i = 0; i < 4; i++)
+        cubic3(pc->coef + 4 * i, tv, &p[i], &q[i], &r[i]);
+    cubic3(p, tu, &zz, &zu, &zuu);
+    {
+        double tu2 = tu * tu;
+        zv = (q[0] + tu * q[1]) + tu2 * (q[2] + tu * q[3]);
+        zuv = (q[1] + 2.0 * tu * q[2]) + 3.0 * tu2 * q[3];
+        zvv = (r[0] + tu * r[1]) + tu2 * (r[2] + tu * r[3]);
+    }
+    if (g->refz || g->bank) {
+        cubic3(pc->coef + CACHE_REFZ, tu, &rz, &drz, &ddrz);
+        cubic3(pc->coef + CACHE_BANK, tu, &bk, &dbk, &ddbk);
+    } else { /* (what the polynomials 0 and bank_const give) */
+        rz = drz = ddrz = dbk = ddbk = 0.0;
+        bk = g->bank_const;
+    }
+    /* from cell coordinates to metres; the reference line's height and banking b(u) v */
+    du2 = g->inv_du * g->inv_du;
+    *z = zz + rz + bk * v;
+    zu = (zu + drz) * g->inv_du + dbk * g->inv_du * v;
+    zuu = (zuu + ddrz) * du2 + ddbk * du2 * v;
+    zv = zv * g->inv_dv + bk;
+    zuv = zuv * g->inv_du * g->inv_dv + dbk * g->inv_du;
+    zvv = zvv * (g->inv_dv * g->inv_dv);
+    *dzdx = zu * cs - zv * sn;
+    *dzdy = zu * sn + zv * cs;
+    hs[0] = zuu * cs * cs - 2.0 * zuv * cs * sn + zvv * sn * sn;
+    hs[1] = (zuu - zvv) * cs * sn + zuv * (cs * cs - sn * sn);
+    hs[2] = zuu * sn * sn + 2.0 * zuv * cs * sn + zvv * cs * cs;
+    return 0;
 }
 
 int mfmc_road__grid_eval(const mfmc_road_grid *g, double x, double y, double *z,

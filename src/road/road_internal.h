@@ -26,12 +26,16 @@ typedef struct mfmc_road_grid {
     double *bank;       /* nu banking values (cross slope), NULL if none */
     double bank_const;  /* REFERENCE_LINE_START_B when there is no banking channel */
     double *px, *py;    /* nu reference-line points */
-    double *rmax, *rmin; /* nu: the largest and smallest node height of row i (grid value,
-                            reference-line height and banking at every long section) */
+    float *tile;        /* mfmc_road_max_height: an upper bound of the height over each
+                           tile of 2 x 2 cells (tile (p, q): cells 2p, 2p+1 along u and
+                           2q, 2q+1 along v), ntu * ntv, row p at tile + p ntv; NULL for a
+                           curved reference line or non-uniform long sections */
+    size_t ntu, ntv;    /* nu / 2, nv / 2 */
     double *cphi, *sphi; /* nu: heading of the segment ending at point i (i >= 1; row 0 =
                             row 1), NULL for a straight line */
     double cphi0, sphi0; /* heading of a straight line */
     int interp;         /* mfmc_road_interp */
+    unsigned long long digest; /* of the grid's values (mfmc_road_cache) */
     double max_curv;    /* mfmc_road_max_curvature of the grid */
 } mfmc_road_grid;
 
@@ -60,6 +64,12 @@ int mfmc_road__read_crg(mfmc_road *r, const char *path, const char *buf, size_t 
  * returns MFMC_ROAD_FLAG_OUTSIDE when clipped to the grid. */
 int mfmc_road__grid_eval(const mfmc_road_grid *g, double x, double y, double *z,
                          double *dzdx, double *dzdy, double h[3]);
+
+/* The grid part of mfmc_road_eval_cached: 0 with z, the gradient and h[3] (xx, xy, yy)
+ * through the cache, or -1 where the cache does not apply (then the cache is untouched). */
+int mfmc_road__grid_cached(const mfmc_road_grid *g, double x, double y,
+                           mfmc_road_cache *cache, double *z, double *dzdx, double *dzdy,
+                           double h[3]);
 
 /* Free the grid arrays of r. */
 void mfmc_road__grid_free(mfmc_road *r);
