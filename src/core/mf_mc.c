@@ -371,7 +371,7 @@ enum {
 
 /*
  * Pure slip (A.16-A.18), the trail's cosine (A.19-A.20) and the combined-slip weights at a
- * clamped point: every transcendental function of the form, 19 of them, in five rounds of
+ * clamped point: every transcendental function of the form, 26 of them, in five rounds of
  * independent pieces computed side by side (MC_SIDE_BY_SIDE) instead of one chain after
  * another:
  *   1. exp of the two load factors (Kx/Fz, Dy0/Fz);
