@@ -67,19 +67,26 @@ if(NOT n_calls EQUAL 0)
   message(FATAL_ERROR "the batch kernel calls out of line (not all inlined):${calls}")
 endif()
 
-disassemble(${obj_v3} asm_v3)
-# The copy exists exactly where the batch has kernels per instruction set (gcc on x86-64,
-# a build for a smaller instruction set than AVX2); its functions may be inlined away, so
-# the batch's layout, not a symbol of the copy, says whether to expect it.
-if(asm MATCHES "<mf61_111_avx2>:")
-  count_packed_divisions("${asm_v3}" ymm n_ymm_v3)
-  message("mf6_scalar_v3.c: ${n_ymm_v3} packed divisions on ymm (AVX2)")
-  if(n_ymm_v3 EQUAL 0)
-    message(FATAL_ERROR "the curves of the x86-64-v3 scalar entries are not vectorised")
+# An x86-64-v3 copy of scalar entries (object o, named name) must hold AVX2 vector code
+# (packed ymm divisions) where it is built.  The copy exists exactly where its batch has
+# kernels per instruction set (gcc on x86-64, a build for a smaller instruction set than
+# AVX2: batch_asm holds the symbol avx2_symbol); its functions may be inlined away, so the
+# batch's layout, not a symbol of the copy, says whether to expect it.
+function(check_v3_copy o name batch_asm avx2_symbol)
+  if(batch_asm MATCHES "<${avx2_symbol}>:")
+    disassemble(${o} asm_copy)
+    count_packed_divisions("${asm_copy}" ymm n)
+    message("${name}: ${n} packed divisions on ymm (AVX2)")
+    if(n EQUAL 0)
+      message(FATAL_ERROR "${name}: the x86-64-v3 scalar entries are not vectorised")
+    endif()
+  else()
+    message("${name}: no x86-64-v3 copy in this build (compiler, target or -march)")
   endif()
-else()
-  message("mf6_scalar_v3.c: no x86-64-v3 copy in this build (compiler, target or -march)")
-endif()
+endfunction()
+
+# the curves of one point (src/core/mf6.h)
+check_v3_copy(${obj_v3} mf6_scalar_v3.c "${asm}" mf61_111_avx2)
 
 # The motorcycle form's kernel: packed divisions (its B = K/(C D) quotients, the atan
 # kernels) for each instruction set it is built for, and no call.
@@ -102,15 +109,5 @@ if(NOT n_calls_mc EQUAL 0)
 endif()
 
 # The motorcycle form's x86-64-v3 scalar entries: the rounds of one point (mc_curves in
-# src/core/mf_mc.c) must run as AVX2 vector code, where the copy is built.
-disassemble(${obj_mc_v3} asm_mc_v3)
-if(asm_mc MATCHES "<mc_block_avx2>:")
-  count_packed_divisions("${asm_mc_v3}" ymm n_ymm_mc_v3)
-  message("mc_scalar_v3.c: ${n_ymm_mc_v3} packed divisions on ymm (AVX2)")
-  if(n_ymm_mc_v3 EQUAL 0)
-    message(FATAL_ERROR "the rounds of the motorcycle x86-64-v3 scalar entries are not "
-                        "vectorised")
-  endif()
-else()
-  message("mc_scalar_v3.c: no x86-64-v3 copy in this build (compiler, target or -march)")
-endif()
+# src/core/mf_mc.c).
+check_v3_copy(${obj_mc_v3} mc_scalar_v3.c "${asm_mc}" mc_block_avx2)
