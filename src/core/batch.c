@@ -35,7 +35,6 @@ _Static_assert(0 MFMC_RESULT_DOUBLES(MFMC_COUNT_FIELD) == MFMC_FIELD_COUNT,
 _Static_assert(offsetof(mfmc_mf6_block_out, kxk) ==
                    MFMC_FIELD_KXK * MFMC_MF6_BLOCK * sizeof(double),
                "mfmc_mf6_block_out must follow mfmc_result");
-_Static_assert(MFMC_MC_BLOCK == MFMC_MF6_BLOCK, "the scalar block buffer holds either block");
 _Static_assert(offsetof(mfmc_mf6_block_out, pressure_used) ==
                    MFMC_FIELD_PRESSURE_USED * MFMC_MF6_BLOCK * sizeof(double),
                "mfmc_mf6_block_out must follow mfmc_result");
@@ -162,9 +161,14 @@ static int steady_scalar(mfmc_tyre *t, const mfmc_options *opt, const mfmc_stead
     return mfmc_eval_steady(t, opt, &p, r);
 }
 
-/* Whether a call's points go through the vectorised kernel (mf6_batch.c). */
+/* Whether a call's points go through a vectorised kernel: mc_batch.c for a FITTYP 97 tyre
+ * in either thesis model, mf6_batch.c for the MF 5.2/6.1 standard model in use modes 111
+ * and 121; in both cases the call's options must resolve. */
 static int steady_vectorised(mfmc_tyre *t, const mfmc_options *opt, mfmc_setup *s)
 {
+    if (t->family == MFMC_FAMILY_MC)
+        return mfmc_mc_block_available(t->cpu_level) &&
+               mfmc_eval_resolve(t, opt, s) == MFMC_OK;
     if (t->family != MFMC_FAMILY_MF52 && t->family != MFMC_FAMILY_MF61)
         return 0;
     if (!mfmc_mf6_steady_block_available(t->cpu_level))
@@ -242,8 +246,13 @@ static void steady_block(mfmc_tyre *t, const mfmc_options *opt, const mfmc_setup
     gather(in->omega, i0, m, b.omega);
     for (size_t j = 0; j < MFMC_MF6_BLOCK; j++)
         b.has_omega[j] = in->omega != NULL;
-    mfmc_mf6_steady_block(t->cpu_level, &t->mf6, &t->p, t->family, s->use_mode, s->mirror,
-                          &b, &o);
+    if (t->family == MFMC_FAMILY_MC)
+        mfmc_mc_steady_block(t->cpu_level, &t->mc, &t->p, &t->g,
+                             s->model == MFMC_MODEL_IMPROVED, s->use_mode / 100 == 1,
+                             s->mirror, &b, &o);
+    else
+        mfmc_mf6_steady_block(t->cpu_level, &t->mf6, &t->p, t->family, s->use_mode,
+                              s->mirror, &b, &o);
     for (size_t j = 0; j < m; j++) {
         mfmc_steady_input p;
         memset(&p, 0, sizeof p);
@@ -293,74 +302,6 @@ static void wheel_input_at(const mfmc_wheel_batch *in, size_t i, mfmc_wheel_inpu
     p->v = opt_at(in->v, i);
 }
 
-/* Whether a call's points go through the motorcycle form's kernel (mc_batch.c): a FITTYP 97
- * tyre in either thesis model, whose options resolve. */
-static int mc_vectorised(mfmc_tyre *t, const mfmc_options *opt, mfmc_setup *s)
-{
-    return t->family == MFMC_FAMILY_MC && mfmc_mc_block_available(t->cpu_level) &&
-           mfmc_eval_resolve(t, opt, s) == MFMC_OK;
-}
-
-/*
- * Points [i0, i0 + m) of a motorcycle tyre, steady state (in_s) or wheel level (in_w,
- * steady-state slips): the form's limited inputs point by point, the form itself a block
- * at a time, then each point's scalar pipeline given those forces; a point that fails its
- * checks runs the plain scalar call (which says why).
- */
-static void mc_block(mfmc_tyre *t, const mfmc_options *opt, const mfmc_setup *s,
-                     const mfmc_steady_batch *in_s, const mfmc_wheel_batch *in_w, size_t i0,
-                     size_t m, const mfmc_batch_out *out, const wanted *w, int *total,
-                     size_t *fails, scalar_block *b)
-{
-    mfmc_mc_block_in bi;
-    mfmc_mc_block_out bo;
-    mfmc_mc_given given[MFMC_MC_BLOCK];
-    mfmc_wheel_state geo[MFMC_MC_BLOCK];
-    mfmc_steady_input ps[MFMC_MC_BLOCK];
-    mfmc_wheel_input pw[MFMC_MC_BLOCK];
-    int ok[MFMC_MC_BLOCK];
-
-    for (size_t j = 0; j < MFMC_MC_BLOCK; j++) {
-        mfmc_mc_given *g = &given[j];
-        double vx = 0.0;
-        memset(g->q, 0, sizeof g->q);
-        if (j < m && in_s) {
-            steady_input_at(in_s, i0 + j, &ps[j]);
-            ok[j] = mfmc_steady_input_ok(&ps[j]);
-            if (ok[j]) {
-                mfmc_mc_steady_inputs(t, s, &ps[j], g);
-                vx = ps[j].vx;
-            }
-        } else if (j < m) {
-            wheel_input_at(in_w, i0 + j, &pw[j]);
-            ok[j] = mfmc_wheel_input_ok(&pw[j]);
-            if (ok[j]) {
-                mfmc_mc_wheel_inputs(t, s, &pw[j], &geo[j], g);
-                vx = pw[j].vx;
-            }
-        }
-        /* (unused lanes and failing points: zero load, slips and speed, harmless) */
-        bi.fz[j] = g->q[0];
-        bi.kappa[j] = g->q[1];
-        bi.alpha[j] = g->q[2];
-        bi.gamma[j] = g->q[3];
-        bi.vx[j] = vx;
-    }
-    mfmc_mc_block(t->cpu_level, &t->mc, &bi, &bo);
-    for (size_t j = 0; j < m; j++) {
-        const mfmc_mc_given *g = ok[j] ? &given[j] : NULL;
-        if (g)
-            mfmc_mc_block_lane(&bo, j, &given[j].f);
-        if (in_s)
-            b->st[j] = mfmc_eval_steady_given(t, opt, &ps[j], g, &b->r[j]);
-        else
-            b->st[j] = mfmc_eval_wheel_given(t, opt, &pw[j], g ? &geo[j] : NULL, g,
-                                             &b->r[j]);
-        fold(total, fails, b->st[j]);
-    }
-    scalar_copy_out(out, w, b, i0, m);
-}
-
 int mfmc_eval_steady_batch(mfmc_tyre *t, const mfmc_options *opt, size_t n,
                            const mfmc_steady_batch *in, const mfmc_batch_out *out,
                            size_t *nfail)
@@ -383,11 +324,6 @@ int mfmc_eval_steady_batch(mfmc_tyre *t, const mfmc_options *opt, size_t n,
         for (size_t i0 = 0; i0 < n; i0 += MFMC_MF6_BLOCK)
             steady_block(t, opt, &s, in, i0, n - i0 < MFMC_MF6_BLOCK ? n - i0 : MFMC_MF6_BLOCK,
                          out, &w, &total, &fails);
-    } else if (mc_vectorised(t, opt, &s)) {
-        scalar_block b;
-        for (size_t i0 = 0; i0 < n; i0 += MFMC_MC_BLOCK)
-            mc_block(t, opt, &s, in, NULL, i0, n - i0 < MFMC_MC_BLOCK ? n - i0 : MFMC_MC_BLOCK,
-                     out, &w, &total, &fails, &b);
     } else {
         scalar_block b;
         for (size_t i0 = 0; i0 < n; i0 += MFMC_MF6_BLOCK) {
@@ -405,12 +341,69 @@ int mfmc_eval_steady_batch(mfmc_tyre *t, const mfmc_options *opt, size_t n,
 }
 
 
-/* Whether a wheel-level call's points go through the vectorised kernel (mf6_batch.c): the
- * standard model as for the steady state, with steady-state slips. */
+/* Whether a wheel-level call's points go through a vectorised kernel: as for the steady
+ * state, with steady-state slips; for the motorcycle form without the MF-Swift step of
+ * (6.10) (Q_V2, Q_FCX, Q_FCY all 0, or the legacy model, whose vertical law has none),
+ * which the kernel does not take (the published motorcycle sets leave it out). */
 static int wheel_vectorised(mfmc_tyre *t, const mfmc_options *opt,
                             const mfmc_wheel_batch *in, mfmc_setup *s)
 {
-    return in->u == NULL && steady_vectorised(t, opt, s);
+    if (in->u != NULL || !steady_vectorised(t, opt, s))
+        return 0;
+    return t->family != MFMC_FAMILY_MC || s->model == MFMC_MODEL_LEGACY ||
+           (t->p.Q_V2 == 0.0 && t->p.Q_FCX == 0.0 && t->p.Q_FCY == 0.0);
+}
+
+/* Wheel-state points [i0, i0 + m) of a motorcycle tyre through its kernel (mc_batch.c),
+ * the whole point vectorised; the points it hands back through the scalar call. */
+static void mc_wheel_block(mfmc_tyre *t, const mfmc_options *opt, const mfmc_setup *s,
+                           const mfmc_wheel_batch *in, size_t i0, size_t m,
+                           const mfmc_batch_out *out, const wanted *w, int *total,
+                           size_t *fails)
+{
+    mfmc_mc_wheel_block_in b;
+    mfmc_mf6_block_out o;
+    int keep[MFMC_MF6_BLOCK];
+    int all = 1;
+
+    gather(in->h, i0, m, b.h);
+    gather(in->dhdt, i0, m, b.dhdt);
+    gather(in->gamma, i0, m, b.gamma);
+    gather(in->vx, i0, m, b.vx);
+    gather(in->vy, i0, m, b.vy);
+    gather(in->omega, i0, m, b.omega);
+    gather(in->phit, i0, m, b.phit);
+    gather(in->pressure, i0, m, b.pressure);
+    mfmc_mc_wheel_block(t->cpu_level, &t->mc, &t->p, &t->g, s->model == MFMC_MODEL_IMPROVED,
+                        s->use_mode / 100 == 1, s->mirror, &b, &o);
+    for (size_t j = 0; j < m; j++) {
+        mfmc_wheel_input p;
+        memset(&p, 0, sizeof p);
+        p.h = b.h[j];
+        p.dhdt = b.dhdt[j];
+        p.gamma = b.gamma[j];
+        p.vx = b.vx[j];
+        p.vy = b.vy[j];
+        p.omega = b.omega[j];
+        p.phit = b.phit[j];
+        p.pressure = b.pressure[j];
+        keep[j] = mfmc_wheel_input_ok(&p) && !o.sanitised[j];
+        all &= keep[j];
+    }
+    copy_out(out, w, &o, i0, m, keep, all);
+    for (size_t j = 0; j < m; j++) {
+        mfmc_wheel_input p;
+        mfmc_result r;
+        int st;
+        if (keep[j]) {
+            fold(total, fails, mfmc_result_status(o.flags[j]));
+            continue;
+        }
+        wheel_input_at(in, i0 + j, &p);
+        st = mfmc_eval_wheel(t, opt, &p, &r);
+        scatter(out, w, i0 + j, st, &r);
+        fold(total, fails, st);
+    }
 }
 
 /* Wheel-state points [i0, i0 + m) through the kernel: their geometry and load point by
@@ -512,17 +505,13 @@ int mfmc_eval_wheel_batch(mfmc_tyre *t, const mfmc_options *opt, size_t n,
                                          "(transient) or neither (steady-state slips)");
     list_wanted(out, &w);
     if (wheel_vectorised(t, opt, in, &s)) {
-        for (size_t i0 = 0; i0 < n; i0 += MFMC_MF6_BLOCK)
-            wheel_block(t, opt, &s, in, i0, n - i0 < MFMC_MF6_BLOCK ? n - i0 : MFMC_MF6_BLOCK,
-                        out, &w, &total, &fails);
-        if (nfail)
-            *nfail = fails;
-        return total;
-    }
-    if (in->u == NULL && mc_vectorised(t, opt, &s)) {
-        for (size_t i0 = 0; i0 < n; i0 += MFMC_MC_BLOCK)
-            mc_block(t, opt, &s, NULL, in, i0, n - i0 < MFMC_MC_BLOCK ? n - i0 : MFMC_MC_BLOCK,
-                     out, &w, &total, &fails, &b);
+        for (size_t i0 = 0; i0 < n; i0 += MFMC_MF6_BLOCK) {
+            size_t m = n - i0 < MFMC_MF6_BLOCK ? n - i0 : MFMC_MF6_BLOCK;
+            if (t->family == MFMC_FAMILY_MC)
+                mc_wheel_block(t, opt, &s, in, i0, m, out, &w, &total, &fails);
+            else
+                wheel_block(t, opt, &s, in, i0, m, out, &w, &total, &fails);
+        }
         if (nfail)
             *nfail = fails;
         return total;

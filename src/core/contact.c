@@ -14,6 +14,10 @@
 #include <math.h>
 
 #include "stages.h"
+#include "vmath.h"
+
+/* (Compiled again, inlined, by the motorcycle form's batch kernel: stages.h,
+ * MFMC_STAGE_FN.  No libm call: the sine and cosine of the camber are vm_sincos's.) */
 
 /* (6.6-6.8): the lowest point of the ellipse for camber gamma.  Written with
  * N = sqrt(a^2 sin^2 + b^2 cos^2), equal to the thesis's tan form for |gamma| < pi/2 and
@@ -26,8 +30,8 @@ static void ellipse_lowest_point(double a, double b, double s, double c, double 
     *va = -b * b * c / n;
 }
 
-double mfmc_contact_lowest_point(const mfmc_geometry *g, int improved, double s, double co,
-                                 double *ua, double *va, double *rc)
+MFMC_STAGE_FN double mfmc_contact_lowest_point(const mfmc_geometry *g, int improved, double s,
+                                               double co, double *ua, double *va, double *rc)
 {
     if (improved) {
         /* (6.6-6.8) as ellipse_lowest_point, through one reciprocal 1 / n shared with the
@@ -47,10 +51,11 @@ double mfmc_contact_lowest_point(const mfmc_geometry *g, int improved, double s,
     return g->r0 - g->rt;
 }
 
-double mfmc_contact_free_height(const mfmc_geometry *g, int improved, double gamma,
-                                mfmc_contact *c)
+MFMC_STAGE_FN double mfmc_contact_free_height(const mfmc_geometry *g, int improved,
+                                              double gamma, mfmc_contact *c)
 {
-    double s = sin(gamma), co = cos(gamma);
+    double s, co;
+    vm_sincos(gamma, &s, &co);
     c->sin_gamma = s;
     c->cos_gamma = co;
     if (improved) {
@@ -68,7 +73,8 @@ double mfmc_contact_free_height(const mfmc_geometry *g, int improved, double gam
 
 /* Fill the fields that depend on h once ua, va (and the camber's sine and cosine) are
  * known. */
-static void finish(const mfmc_geometry *g, int improved, double h, mfmc_contact *c)
+static void contact_finish(const mfmc_geometry *g, int improved, double h,
+                                  mfmc_contact *c)
 {
     const double s = c->sin_gamma, co = c->cos_gamma;
     double centre = improved ? g->r0 - g->b : g->r0 - g->rt; /* O to contour centre */
@@ -79,20 +85,20 @@ static void finish(const mfmc_geometry *g, int improved, double h, mfmc_contact 
     c->ya = ya_abs - h * s / co;
 }
 
-void mfmc_contact_from_height(const mfmc_geometry *g, int improved, double gamma, double h,
-                              mfmc_contact *c)
+MFMC_STAGE_FN void mfmc_contact_from_height(const mfmc_geometry *g, int improved, double gamma,
+                                            double h, mfmc_contact *c)
 {
     double h0 = mfmc_contact_free_height(g, improved, gamma, c);
     c->rho_free = h0 - h;                           /* (4.1), (6.9) */
     c->rho = c->rho_free > 0.0 ? c->rho_free : 0.0; /* (4.2) */
-    finish(g, improved, h, c);
+    contact_finish(g, improved, h, c);
 }
 
-void mfmc_contact_from_deflection(const mfmc_geometry *g, int improved, double gamma,
-                                  double rho, mfmc_contact *c)
+MFMC_STAGE_FN void mfmc_contact_from_deflection(const mfmc_geometry *g, int improved,
+                                                double gamma, double rho, mfmc_contact *c)
 {
     double h0 = mfmc_contact_free_height(g, improved, gamma, c);
     c->rho_free = rho;
     c->rho = rho > 0.0 ? rho : 0.0;
-    finish(g, improved, h0 - c->rho, c);
+    contact_finish(g, improved, h0 - c->rho, c);
 }

@@ -56,14 +56,6 @@ int mfmc_eval_resolve(mfmc_tyre *t, const mfmc_options *opt, mfmc_setup *s)
     return MFMC_OK;
 }
 
-/* Fill the C-axis wrench of a result from its W-axis one with transfer radius r, at the
- * camber of the contact c; a non-finite W value gives non-finite C values, which finish()
- * replaces (with a warning). */
-static void transfer_to_c(mfmc_result *r, const mfmc_contact *c, double radius)
-{
-    mfmc_result_w_to_c(r, c->sin_gamma, c->cos_gamma, radius);
-}
-
 /* The MF 5.2/6.x input of one point. */
 static void mf6_input(const mfmc_setup *s, double fz, double kappa, double alpha,
                       double gamma, double vx, double phit, double pressure, double omega,
@@ -91,89 +83,54 @@ static int mc_limits(const mfmc_tyre *t, const mfmc_setup *s, double *fz, double
                                 gamma);
 }
 
-/* The Magic Formula part of one point, for either family: fills the W forces fx, fy, mx,
- * the MF aligning moment (into *mz_mf) and, for MF 5.2/6.x, the MF rolling resistance
- * (into *my_mf), plus the MF outputs (t, mu, stiffnesses, relaxation lengths). */
+/* The MF 5.2/6.x Magic Formula of one thesis-pipeline point: fills the W forces fx, fy,
+ * mx, the MF aligning moment (into *mz_mf) and rolling resistance (into *my_mf), plus the
+ * MF outputs (t, mu, stiffnesses, relaxation lengths). */
 static int magic_formula(mfmc_tyre *t, const mfmc_setup *s, double fz, double kappa,
                          double alpha, double gamma, double vx, double phit,
-                         double pressure, double omega, int has_omega,
-                         const mfmc_mc_given *pre, mfmc_result *r, double *mz_mf,
-                         double *my_mf)
+                         double pressure, double omega, int has_omega, mfmc_result *r,
+                         double *mz_mf, double *my_mf)
 {
-    if (t->family == MFMC_FAMILY_MC) {
-        mfmc_mc_forces f;
-        if (pre) {
-            /* the batch's limits and kernel (mc_batch.c) at this point's inputs */
-            r->flags |= pre->flags;
-            fz = pre->q[0];
-            kappa = pre->q[1];
-            alpha = pre->q[2];
-            gamma = pre->q[3];
-            f = pre->f;
-        } else {
-            r->flags |= mc_limits(t, s, &fz, &kappa, &alpha, &gamma);
-            if (t->mc_v3)
-                mfmc_mc_eval_v3(&t->mc, fz, kappa, alpha, gamma, vx, &f);
-            else
-                mfmc_mc_eval(&t->mc, &t->p, fz, kappa, alpha, gamma, vx, &f);
-        }
-        r->fz_used = fz;
-        r->kappa_used = kappa;
-        r->alpha_used = alpha;
-        r->gamma_used = gamma;
-        r->fx = f.fx;
-        r->fy = f.fy;
-        r->mx = f.mx;
-        *mz_mf = f.mz;
-        *my_mf = 0.0;
-        r->t = f.t;
-        r->mzr = f.mzr;
-        r->mux = f.mux;
-        r->muy = f.muy;
-        r->kxk = f.kxk;
-        r->kya = f.kya;
-        r->sigmax = f.sigmax;
-        r->sigmay = f.sigmay;
-        r->cx = t->p.LONGITUDINAL_STIFFNESS;
-        r->cy = t->p.LATERAL_STIFFNESS;
-        r->pressure = pressure != 0.0 ? pressure : t->p.INFLPRES;
-        r->pressure_used = r->pressure;
-        return MFMC_OK;
-    } else {
-        mfmc_mf_input in;
-        mfmc_result m;
-        int st;
-        mf6_input(s, fz, kappa, alpha, gamma, vx, phit, pressure, omega, has_omega, &in);
-        /* m is not cleared: a successful mfmc_mf6_eval writes the 30 MFeval columns and
-         * the flags, and only those are read below */
-        st = (t->mf6_v3 ? mfmc_mf6_eval_v3 : mfmc_mf6_eval)(&t->mf6, &t->p, t->family, &in, &m);
-        if (st != MFMC_OK && st != MFMC_WARNING)
-            return mfmc_fail(t, s->opt, st, "MF %d evaluation failed", t->family);
-        mfmc_mf6_take(r, &m);
-        *mz_mf = m.mz;
-        *my_mf = m.my;
-        r->flags |= m.flags;
-        return st;
-    }
+    mfmc_mf_input in;
+    mfmc_result m;
+    int st;
+    mf6_input(s, fz, kappa, alpha, gamma, vx, phit, pressure, omega, has_omega, &in);
+    /* m is not cleared: a successful mfmc_mf6_eval writes the 30 MFeval columns and the
+     * flags, and only those are read below */
+    st = (t->mf6_v3 ? mfmc_mf6_eval_v3 : mfmc_mf6_eval)(&t->mf6, &t->p, t->family, &in, &m);
+    if (st != MFMC_OK && st != MFMC_WARNING)
+        return mfmc_fail(t, s->opt, st, "MF %d evaluation failed", t->family);
+    mfmc_mf6_take(r, &m);
+    *mz_mf = m.mz;
+    *my_mf = m.my;
+    r->flags |= m.flags;
+    return st;
 }
 
 /*
- * One point of the legacy or improved model with a known load: the Magic Formula, the
- * rolling resistance and the transfer to C.  c holds the contact geometry for (gamma,
- * rho), cz the vertical tangent stiffness; pre (NULL: evaluated here) the motorcycle
- * form's forces at this point, from the batch kernel.
+ * One point of the legacy or improved model with a known load fz >= 0: the Magic Formula,
+ * the rolling resistance and the transfer to C.  c holds the contact geometry for (gamma,
+ * rho), cz the vertical tangent stiffness, re the rolling radius.  The motorcycle form
+ * runs mc_point.c (shared with the batch kernel), the MF 5.2/6.x family in the legacy
+ * model mf6_wheel.c (idem); the MF 5.2/6.x family in the improved model is done here.
  */
 static int thesis_point(mfmc_tyre *t, const mfmc_setup *s, double fz, double kappa,
                         double alpha, double gamma, double vx, double phit, double pressure,
                         double omega, int has_omega, const mfmc_contact *c, double cz,
-                        double re, const mfmc_mc_given *pre, mfmc_result *r)
+                        double re, mfmc_result *r)
 {
     int improved = s->model == MFMC_MODEL_IMPROVED;
-    double mz_mf = 0.0, my_mf = 0.0, fr = 0.0, radius;
-    double vlow = mfmc_slip_vlow(&t->p);
+    double mz_mf = 0.0, my_mf = 0.0;
     int st = MFMC_OK;
 
-    if (t->family != MFMC_FAMILY_MC && !improved) {
+    if (t->family == MFMC_FAMILY_MC) {
+        (t->mc_v3 ? mfmc_mc_thesis_point_v3 : mfmc_mc_thesis_point)(
+            &t->mc, &t->p, t->g.r0, improved, s->use_mode / 100 == 1, fz, kappa, alpha,
+            gamma, vx, phit, pressure, omega, has_omega, c, cz, re, r);
+        r->model = s->model;
+        return MFMC_OK;
+    }
+    if (!improved) {
         /* the MF 5.2/6.x family in the legacy frame (mf6_wheel.c, shared with the batch) */
         const int prior = r->flags;
         mfmc_mf_input mi;
@@ -190,46 +147,16 @@ static int thesis_point(mfmc_tyre *t, const mfmc_setup *s, double fz, double kap
                      cz, re, r);
     r->model = s->model;
     if (fz <= 0.0) {
-        r->flags |= MFMC_FLAG_LIFTOFF;
-        r->pressure = r->pressure_used;
-        r->sigmax = t->family == MFMC_FAMILY_MC ? t->p.MC_SIGMA_KAPPA : 0.0;
-        transfer_to_c(r, c, improved ? t->g.r0 : c->rl);
+        mfmc_thesis_liftoff(improved, t->g.r0, 0.0, c, r);
         return MFMC_OK;
     }
     st = magic_formula(t, s, fz, kappa, alpha, gamma, vx, phit, pressure, omega, has_omega,
-                       pre, r, &mz_mf, &my_mf);
+                       r, &mz_mf, &my_mf);
     if (st != MFMC_OK && st != MFMC_WARNING)
         return st;
-    if (improved) {
-        /* Rolling resistance and the MF aligning moment are defined in T (6.20-6.21) */
-        double mrr;
-        if (t->family == MFMC_FAMILY_MC) {
-            /* no rolling resistance at standstill, and reversed when reversing: the
-             * continuous sign of Vx (slip.c) keeps My continuous at Vx = 0 */
-            mrr = mfmc_rr_improved(&t->p, fz, gamma, &fr) * mfmc_slip_sign(vx, vlow);
-        } else {
-            mrr = my_mf; /* the MF 6.x form (MY-2) contains (6.27-6.28) */
-            fr = -mrr / (fz * t->g.r0);
-        }
-        r->myt = mrr;
-        r->mzt = mz_mf;
-        mfmc_rotate_t_to_w(r->myt, r->mzt, c->sin_gamma, c->cos_gamma, &r->my,
-                           &r->mz);                                      /* (6.22-6.23) */
-        radius = t->g.r0;                                                /* (6.24) */
-    } else {
-        if (t->family == MFMC_FAMILY_MC) {
-            r->my = mfmc_rr_legacy(&t->p, fz, c->rl, &fr) * mfmc_slip_sign(vx, vlow);
-        } else {
-            r->my = my_mf; /* MF-Tyre's own W-axis rolling resistance */
-            fr = c->rl > 0.0 ? -my_mf / (fz * c->rl) : 0.0;
-        }
-        r->mz = mz_mf;
-        /* the inverse rotation of (6.22-6.23), as mfmc_axes_w_to_t_moments */
-        mfmc_rotate_t_to_w(r->my, r->mz, -c->sin_gamma, c->cos_gamma, &r->myt, &r->mzt);
-        radius = c->rl; /* legacy transfer with the loaded radius */
-    }
-    r->fr = fr;
-    transfer_to_c(r, c, radius);
+    /* the MF 6.x form (MY-2) contains (6.27-6.28): the rolling resistance about yt, the MF
+     * aligning moment about zt (6.20-6.21) */
+    mfmc_thesis_moments(improved, t->g.r0, my_mf, mz_mf, -my_mf / (fz * t->g.r0), c, r);
     return st;
 }
 
@@ -287,28 +214,8 @@ static int finish(const mfmc_setup *s, int st, mfmc_result *tmp, mfmc_result *ou
     return finish_in_place(s, out, 0);
 }
 
-void mfmc_mc_steady_inputs(const mfmc_tyre *t, const mfmc_setup *s,
-                           const mfmc_steady_input *in, mfmc_mc_given *g)
-{
-    /* as mfmc_eval_steady_given and magic_formula form them */
-    double *q = g->q;
-    g->setup = *s;
-    q[0] = in->fz > 0.0 ? in->fz : 0.0;
-    q[1] = in->kappa;
-    q[2] = in->alpha * s->mirror;
-    q[3] = in->gamma * s->mirror;
-    g->flags = mc_limits(t, s, &q[0], &q[1], &q[2], &q[3]);
-}
-
 int mfmc_eval_steady(mfmc_tyre *t, const mfmc_options *opt, const mfmc_steady_input *in,
                      mfmc_result *out)
-{
-    return mfmc_eval_steady_given(t, opt, in, NULL, out);
-}
-
-int mfmc_eval_steady_given(mfmc_tyre *t, const mfmc_options *opt,
-                           const mfmc_steady_input *in, const mfmc_mc_given *pre,
-                           mfmc_result *out)
 {
     mfmc_setup s;
     mfmc_result r;
@@ -317,14 +224,10 @@ int mfmc_eval_steady_given(mfmc_tyre *t, const mfmc_options *opt,
 
     if (!t)
         return MFMC_EINVAL;
-    if (pre && in && out) {
-        s = pre->setup; /* a point the batch has checked (mfmc_steady_input_ok) */
-    } else {
-        st = begin(t, opt, "mfmc_eval_steady", in && out, in && finite_steady(in),
-                   in ? in->pressure : 0.0, in ? in->gamma : 0.0, &s);
-        if (st != MFMC_OK)
-            return st;
-    }
+    st = begin(t, opt, "mfmc_eval_steady", in && out, in && finite_steady(in),
+               in ? in->pressure : 0.0, in ? in->gamma : 0.0, &s);
+    if (st != MFMC_OK)
+        return st;
     alpha = in->alpha * s.mirror;
     gamma = in->gamma * s.mirror;
     phit = in->phit * s.mirror;
@@ -343,18 +246,24 @@ int mfmc_eval_steady_given(mfmc_tyre *t, const mfmc_options *opt,
         (void)(t->mf6_v3 ? mfmc_standard_steady_v3 : mfmc_standard_steady)(&t->mf6, &t->p,
                                                                      t->family, &mi, out);
         return finish_in_place(&s, out, MFMC_RESULT_MFEVAL_COLUMNS);
+    }
+    if (t->family == MFMC_FAMILY_MC) {
+        /* the motorcycle form cannot fail once the point is checked: into out itself
+         * (mc_point.c, shared with the batch kernel, clears it first) */
+        (t->mc_v3 ? mfmc_mc_steady_point_v3 : mfmc_mc_steady_point)(
+            &t->mc, &t->p, &t->g, s.model == MFMC_MODEL_IMPROVED, s.use_mode / 100 == 1,
+            in->fz, in->kappa, alpha, gamma, in->vx, phit, in->pressure, in->omega,
+            in->has_omega, out);
+        return finish_in_place(&s, out, 0);
     } else {
-        int improved = s.model == MFMC_MODEL_IMPROVED;
         double fz = in->fz > 0.0 ? in->fz : 0.0;
-        double rho = mfmc_vertical_deflection(&t->g, improved, gamma, fz);
         double cz, re;
         mfmc_contact c;
         memset(&r, 0, sizeof r);
-        mfmc_contact_from_deflection(&t->g, improved, gamma, rho, &c);
-        mfmc_vertical_elastic(&t->g, improved, gamma, rho, &cz);
-        re = mfmc_rolling_radius(&t->g, &t->p, improved, c.cos_gamma, rho, c.reo);
+        mfmc_steady_contact(&t->g, &t->p, s.model == MFMC_MODEL_IMPROVED, gamma, fz, &c, &cz,
+                            &re);
         st = thesis_point(t, &s, fz, in->kappa, alpha, gamma, in->vx, phit, in->pressure,
-                          in->omega, in->has_omega, &c, cz, re, pre, &r);
+                          in->omega, in->has_omega, &c, cz, re, &r);
     }
     return finish(&s, st, &r, out);
 }
@@ -406,31 +315,8 @@ int mfmc_wheel_input_ok(const mfmc_wheel_input *in)
 void mfmc_wheel_geometry(const mfmc_tyre *t, const mfmc_setup *s, const mfmc_wheel_input *in,
                          mfmc_wheel_state *w)
 {
-    const mfmc_geometry *g;
-    int improved_vertical;
-
-    w->gamma = in->gamma * s->mirror;
-    w->vy = in->vy * s->mirror;
-    w->phit = in->phit * s->mirror;
-    w->vlow = mfmc_slip_vlow(&t->p);
-    /* The standard model's wheel level: a thin disc (rt = 0) with the MF 6.1 quadratic
-     * vertical law without camber loss (the improved law with qc = 0), then the
-     * thesis pipeline with the MF 5.2/6.x forces. */
-    improved_vertical = s->model != MFMC_MODEL_LEGACY; /* (6.10-6.12), also the standard's */
-    g = s->model == MFMC_MODEL_STANDARD ? &t->g_std : &t->g;
-    mfmc_contact_from_height(g, s->model == MFMC_MODEL_IMPROVED, w->gamma, in->h, &w->c);
-    /* drho/dt = -dh/dt */
-    w->fz = mfmc_vertical_load(g, improved_vertical, w->gamma, w->c.rho, -in->dhdt, &w->cz);
-    /* Re depends on the deflection, not on the load: the same for the MF-Swift pass below
-     * and the point itself */
-    w->re = mfmc_rolling_radius(g, &t->p, s->model == MFMC_MODEL_IMPROVED, w->c.cos_gamma,
-                                w->c.rho, w->c.reo);
-    w->swift = improved_vertical && w->fz > 0.0 &&
-               (t->p.Q_V2 != 0.0 || t->p.Q_FCX != 0.0 || t->p.Q_FCY != 0.0);
-    if (!in->transient || w->swift)
-        mfmc_slip_steady(in->vx, w->vy, in->omega, w->re, w->vlow, &w->sl); /* (A.8-A.12) */
-    else
-        memset(&w->sl, 0, sizeof w->sl);
+    mfmc_wheel_state_of(s->model == MFMC_MODEL_STANDARD ? &t->g_std : &t->g, &t->p, s->model,
+                        s->mirror, in, w);
 }
 
 /* (6.10) for the motorcycle form: Fx and Fy from one pass at the load without the factors
@@ -452,31 +338,12 @@ static void mc_swift_step(const mfmc_tyre *t, const mfmc_setup *s, const mfmc_wh
     *cz *= f;
 }
 
-void mfmc_mc_wheel_inputs(const mfmc_tyre *t, const mfmc_setup *s, const mfmc_wheel_input *in,
-                          mfmc_wheel_state *w, mfmc_mc_given *g)
-{
-    /* as mfmc_eval_wheel_given forms them, with steady-state slips */
-    double *q = g->q;
-    g->setup = *s;
-    mfmc_wheel_prepare(t, s, in, w);
-    q[0] = w->fz;
-    q[1] = w->sl.kappa;
-    q[2] = w->sl.alpha;
-    q[3] = w->gamma;
-    g->flags = mc_limits(t, s, &q[0], &q[1], &q[2], &q[3]);
-}
-
-int mfmc_eval_wheel(mfmc_tyre *t, const mfmc_options *opt, const mfmc_wheel_input *in,
-                    mfmc_result *out)
-{
-    return mfmc_eval_wheel_given(t, opt, in, NULL, NULL, out);
-}
-
-void mfmc_wheel_prepare(const mfmc_tyre *t, const mfmc_setup *s, const mfmc_wheel_input *in,
-                        mfmc_wheel_state *w)
+/* mfmc_wheel_geometry, then the MF-Swift step of (6.10) applied to w->fz and w->cz (when it
+ * applies; its pass's flags in w->flags): what mfmc_eval_wheel has before its point. */
+static void wheel_prepare(const mfmc_tyre *t, const mfmc_setup *s, const mfmc_wheel_input *in,
+                          mfmc_wheel_state *w)
 {
     mfmc_wheel_geometry(t, s, in, w);
-    w->flags = 0;
     if (w->swift && t->family != MFMC_FAMILY_MC) {
         /* (6.10): the MF-Swift factors from one forces-only pass (mf6_wheel.c) */
         mfmc_mf_input mi;
@@ -490,54 +357,39 @@ void mfmc_wheel_prepare(const mfmc_tyre *t, const mfmc_setup *s, const mfmc_whee
     }
 }
 
-int mfmc_eval_wheel_given(mfmc_tyre *t, const mfmc_options *opt, const mfmc_wheel_input *in,
-                          const mfmc_wheel_state *geo, const mfmc_mc_given *pre,
-                          mfmc_result *out)
+int mfmc_eval_wheel(mfmc_tyre *t, const mfmc_options *opt, const mfmc_wheel_input *in,
+                    mfmc_result *out)
 {
     mfmc_setup s;
     mfmc_result r;
     mfmc_wheel_state w;
     mfmc_slip sl;
-    double gamma, vy, phit, fz, cz, re, vlow;
     int st;
 
     if (!t)
         return MFMC_EINVAL;
-    if (pre && in && out) {
-        s = pre->setup; /* a point the batch has checked (mfmc_wheel_input_ok) */
-    } else {
-        st = begin(t, opt, "mfmc_eval_wheel", in && out, in && finite_wheel(in),
-                   in ? in->pressure : 0.0, in ? in->gamma : 0.0, &s);
-        if (st != MFMC_OK)
-            return st;
-    }
+    st = begin(t, opt, "mfmc_eval_wheel", in && out, in && finite_wheel(in),
+               in ? in->pressure : 0.0, in ? in->gamma : 0.0, &s);
+    if (st != MFMC_OK)
+        return st;
     memset(&r, 0, sizeof r);
-    if (geo)
-        w = *geo;
-    else
-        mfmc_wheel_prepare(t, &s, in, &w);
+    wheel_prepare(t, &s, in, &w);
     r.flags |= w.flags;
-    gamma = w.gamma;
-    vy = w.vy;
-    phit = w.phit;
-    vlow = w.vlow;
-    fz = w.fz;
-    cz = w.cz;
-    re = w.re;
     sl = w.sl;
     if (in->transient) {
         double sk, sa;
-        relaxation_lengths(t, &s, fz, gamma, in->vx, in->pressure, &sk, &sa);
-        mfmc_slip_transient(in->vx, vy, in->omega, re, vlow, in->u, in->v * s.mirror, sk,
-                            sa, &sl);
+        relaxation_lengths(t, &s, w.fz, w.gamma, in->vx, in->pressure, &sk, &sa);
+        mfmc_slip_transient(in->vx, w.vy, in->omega, w.re, w.vlow, in->u, in->v * s.mirror,
+                            sk, sa, &sl);
     }
     {
         mfmc_setup sp = s;
         if (s.model == MFMC_MODEL_STANDARD)
             sp.model = MFMC_MODEL_LEGACY; /* W-axis rolling resistance, Rl transfer */
-        /* has_omega = 2: the host's spin is a measurement, used even when exactly 0 */
-        st = thesis_point(t, &sp, fz, sl.kappa, sl.alpha, gamma, in->vx, phit, in->pressure,
-                          in->omega, 2, &w.c, cz, re, pre, &r);
+        /* has_omega = 2: the host's spin is a measurement, used even when exactly 0 (the
+         * batch kernel, mc_batch.c, runs the same steps for the motorcycle form) */
+        st = thesis_point(t, &sp, w.fz, sl.kappa, sl.alpha, w.gamma, in->vx, w.phit,
+                          in->pressure, in->omega, 2, &w.c, w.cz, w.re, &r);
         r.model = s.model;
     }
     r.du_dt = sl.du_dt;

@@ -1,7 +1,8 @@
 /*
  * mc_scalar_v3.c -- the scalar entries of the motorcycle Magic Formula (mf_mc.c:
- * mfmc_mc_eval, mfmc_mc_forces_only) built once more for x86-64-v3 (AVX2), used by a tyre
- * whose processor has it (mfmc_tyre_create sets mc_v3; evaluate.c dispatches).
+ * mfmc_mc_eval, mfmc_mc_forces_only) and of its point in the thesis pipeline (mc_point.c:
+ * mfmc_mc_thesis_point, mfmc_mc_steady_point) built once more for x86-64-v3 (AVX2), used
+ * by a tyre whose processor has it (mfmc_tyre_create sets mc_v3; evaluate.c dispatches).
  *
  * Why: one point's transcendental functions run as short vector loops (mc_curves in
  * mf_mc.c).  Baseline x86-64 (SSE2) has no 64-bit integer compares, so the kernels of
@@ -27,12 +28,13 @@
 #define MFMC_MC_V3 1
 
 #include "mf_mc.c"
+#include "mc_point.c"
 
 int mfmc_mc_v3_available(int cpu_level) { return cpu_level >= 3; }
 
 #else /* other compilers and targets: the baseline entries only */
 
-#include "internal.h"
+#include "stages.h"
 
 int mfmc_mc_v3_available(int cpu_level)
 {
@@ -54,4 +56,23 @@ void mfmc_mc_forces_only_v3(const mfmc_mc_const *c, double fz, double kappa, dou
                             double gamma, double *fx, double *fy)
 {
     mfmc_mc_forces_only(c, fz, kappa, alpha, gamma, fx, fy);
+}
+
+void mfmc_mc_thesis_point_v3(const mfmc_mc_const *mc, const mfmc_params *p, double r0,
+                             int improved, int checks, double fz, double kappa, double alpha,
+                             double gamma, double vx, double phit, double pressure,
+                             double omega, int has_omega, const mfmc_contact *c, double cz,
+                             double re, mfmc_result *r)
+{
+    mfmc_mc_thesis_point(mc, p, r0, improved, checks, fz, kappa, alpha, gamma, vx, phit,
+                         pressure, omega, has_omega, c, cz, re, r);
+}
+
+void mfmc_mc_steady_point_v3(const mfmc_mc_const *mc, const mfmc_params *p,
+                             const mfmc_geometry *g, int improved, int checks, double fz,
+                             double kappa, double alpha, double gamma, double vx, double phit,
+                             double pressure, double omega, int has_omega, mfmc_result *r)
+{
+    mfmc_mc_steady_point(mc, p, g, improved, checks, fz, kappa, alpha, gamma, vx, phit,
+                         pressure, omega, has_omega, r);
 }

@@ -289,6 +289,24 @@ typedef struct mfmc_mf6_block_out {
     int flags[MFMC_MF6_BLOCK], status[MFMC_MF6_BLOCK], sanitised[MFMC_MF6_BLOCK];
 } mfmc_mf6_block_out;
 
+/* The end of a kernel lane as evaluate.c's finish_in_place: the mirroring and the last line
+ * of defence (a lane it touched is evaluated again by the scalar call, batch.c), then lane
+ * j of the block's results with status st.  Shared by the kernels (mf6_batch.c,
+ * mc_batch.c), which inline it. */
+static inline void mfmc_mf6_block_store(mfmc_result *r, double mirror, int st, size_t j,
+                                        mfmc_mf6_block_out *o)
+{
+    int bad;
+    mfmc_result_mirror(r, mirror);
+    bad = mfmc_result_sanitise(r);
+#define MFMC_STORE_FIELD(f) o->f[j] = r->f;
+    MFMC_RESULT_DOUBLES(MFMC_STORE_FIELD)
+#undef MFMC_STORE_FIELD
+    o->flags[j] = r->flags;
+    o->status[j] = st;
+    o->sanitised[j] = bad;
+}
+
 /* A block's wheel-level inputs for the standard model (mfmc_mf6_wheel_block): per lane
  * what mfmc_wheel_geometry (evaluate.c) formed for the point -- the load and stiffness
  * before (6.10), the steady-state slips, the mirrored camber and turn slip, the contact --

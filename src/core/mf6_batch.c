@@ -35,23 +35,6 @@
 
 #include "result.h"
 
-/* The end of a lane as evaluate.c's finish_in_place: the mirroring and the last line of
- * defence (a lane it touched is evaluated again by the scalar call), then lane j of the
- * block's results. */
-MFMC_MF6_LOCAL void lane_store(mfmc_result *r, double mirror, int st, size_t j,
-                               mfmc_mf6_block_out *o)
-{
-    int bad;
-    mfmc_result_mirror(r, mirror);
-    bad = mfmc_result_sanitise(r);
-#define MFMC_STORE_FIELD(f) o->f[j] = r->f;
-    MFMC_RESULT_DOUBLES(MFMC_STORE_FIELD)
-#undef MFMC_STORE_FIELD
-    o->flags[j] = r->flags;
-    o->status[j] = st;
-    o->sanitised[j] = bad;
-}
-
 /* One lane: the body of mfmc_eval_steady for the standard model after its checks. */
 MFMC_MF6_LOCAL void lane(const mfmc_mf6_const *c, const mfmc_params *p, int family,
                          int use_mode, double mirror,
@@ -72,7 +55,7 @@ MFMC_MF6_LOCAL void lane(const mfmc_mf6_const *c, const mfmc_params *p, int fami
     mi.has_omega = in->has_omega[j];
     mi.use_mode = use_mode;
     st = mfmc_standard_steady(c, p, family, &mi, &r);
-    lane_store(&r, mirror, st, j, o);
+    mfmc_mf6_block_store(&r, mirror, st, j, o);
 }
 
 /* One lane of the wheel level: the body of mfmc_eval_wheel for the standard model after
@@ -114,7 +97,7 @@ MFMC_MF6_LOCAL void wheel_lane(const mfmc_mf6_const *c, const mfmc_params *p, in
     r.flags |= flags;
     r.du_dt = 0.0;         /* steady-state slips */
     r.dv_dt = 0.0 * mirror;
-    lane_store(&r, mirror, st, j, o);
+    mfmc_mf6_block_store(&r, mirror, st, j, o);
 }
 
 MFMC_MF6_LOCAL void wheel_block_loop(const mfmc_mf6_const *c, const mfmc_params *p,

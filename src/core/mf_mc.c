@@ -310,9 +310,9 @@ MC_INLINE int mc_limits(const mfmc_mc_const *c, double *fz, double *kappa, doubl
     return f;
 }
 
-#if !MFMC_MC_VECTOR && !MFMC_MC_V3
-int mfmc_mc_input_limits(const mfmc_mc_const *c, const mfmc_params *p, int checks,
-                         double *fz, double *kappa, double *alpha, double *gamma)
+MFMC_MC_FN int mfmc_mc_input_limits(const mfmc_mc_const *c, const mfmc_params *p,
+                                    int checks, double *fz, double *kappa, double *alpha,
+                                    double *gamma)
 {
     int f = 0;
     if (checks) {
@@ -336,8 +336,6 @@ int mfmc_mc_input_limits(const mfmc_mc_const *c, const mfmc_params *p, int check
     }
     return f ? f | MFMC_FLAG_CLIPPED : 0;
 }
-
-#endif
 
 /* Ky0 / Fz (A.18): the gamma = 0 cornering stiffness over the load. */
 MC_INLINE double ky0n_of(const mfmc_mc_const *c, double fz)

@@ -71,10 +71,11 @@ typedef struct mfmc_mc_forces {
     double gxa, gyk;     /* combined-slip weights G_xalpha, G_ykappa (1 at pure slip) */
 } mfmc_mc_forces;
 
-/* How mfmc_mc_eval is compiled: an ordinary external function in libmfmc; the batch
- * translation unit mc_batch.c compiles mf_mc.c again with MFMC_MC_FN an always-inlined
- * static function, so that a block loop over points vectorises (its transcendental
- * functions are vmath.h's, which round alike in a vector lane and in the scalar call). */
+/* How mfmc_mc_eval, mfmc_mc_input_limits (and mc_point.c's entries, stages.h) are
+ * compiled: ordinary external functions in libmfmc; the batch translation unit mc_batch.c
+ * compiles mf_mc.c and mc_point.c again with MFMC_MC_FN an always-inlined static function,
+ * so that a block loop over points vectorises (their transcendental functions are
+ * vmath.h's, which round alike in a vector lane and in the scalar call). */
 #ifndef MFMC_MC_FN
 #define MFMC_MC_FN
 #define MFMC_MC_VECTOR 0
@@ -83,7 +84,7 @@ typedef struct mfmc_mc_forces {
 #define MFMC_MC_V3 0 /* 1: mc_scalar_v3.c's copy of the scalar entries */
 #endif
 
-/* The doubles of mfmc_mc_forces, in its order (for the batch kernel's arrays). */
+/* The doubles of mfmc_mc_forces, in its order. */
 #define MFMC_MC_FORCES_DOUBLES(X)                                                         \
     X(fx) X(fy) X(mz) X(mx) X(fy0_nocamber) X(t) X(mzr) X(mux) X(muy) X(kxk) X(kya)       \
     X(sigmay) X(sigmax) X(fx0) X(fy0) X(gxa) X(gyk)
@@ -112,8 +113,9 @@ MFMC_MC_FN void mfmc_mc_eval(const mfmc_mc_const *c, const mfmc_params *p, doubl
  * mfmc_mc_eval, so that these are said too (with MFMC_FLAG_CLIP_SAFETY).  Returns the
  * MFMC_FLAG_CLIP_* bits of what changed, with MFMC_FLAG_CLIPPED (0 when nothing did).
  */
-int mfmc_mc_input_limits(const mfmc_mc_const *c, const mfmc_params *p, int checks,
-                         double *fz, double *kappa, double *alpha, double *gamma);
+MFMC_MC_FN int mfmc_mc_input_limits(const mfmc_mc_const *c, const mfmc_params *p,
+                                    int checks, double *fz, double *kappa, double *alpha,
+                                    double *gamma);
 
 /*
  * The two parts of mfmc_mc_eval the wheel level needs on their own, with the same input
@@ -140,39 +142,5 @@ void mfmc_mc_eval_v3(const mfmc_mc_const *c, double fz, double kappa, double alp
                      double gamma, double vx, mfmc_mc_forces *out);
 void mfmc_mc_forces_only_v3(const mfmc_mc_const *c, double fz, double kappa, double alpha,
                             double gamma, double *fx, double *fy);
-
-/* ---- the vectorised batch kernel (mc_batch.c) -------------------------------------------- */
-
-#define MFMC_MC_BLOCK 32
-
-/* A block's inputs of mfmc_mc_eval, after the input limits (mfmc_mc_input_limits). */
-typedef struct mfmc_mc_block_in {
-    double fz[MFMC_MC_BLOCK], kappa[MFMC_MC_BLOCK], alpha[MFMC_MC_BLOCK];
-    double gamma[MFMC_MC_BLOCK], vx[MFMC_MC_BLOCK];
-} mfmc_mc_block_in;
-
-/* A block's results: the doubles of mfmc_mc_forces as arrays. */
-typedef struct mfmc_mc_block_out {
-#define MFMC_MC_BLOCK_FIELD(f) double f[MFMC_MC_BLOCK];
-    MFMC_MC_FORCES_DOUBLES(MFMC_MC_BLOCK_FIELD)
-#undef MFMC_MC_BLOCK_FIELD
-} mfmc_mc_block_out;
-
-/* Whether this build and the processor (cpu_level = mfmc_cpu_level(), internal.h) have the
- * vectorised kernel (x86-64-v3: AVX2; x86-64-v4: AVX-512). */
-int mfmc_mc_block_available(int cpu_level);
-
-/* mfmc_mc_eval for every lane of a block, the same doubles as the scalar call; only when
- * mfmc_mc_block_available(). */
-void mfmc_mc_block(int cpu_level, const mfmc_mc_const *c, const mfmc_mc_block_in *in,
-                   mfmc_mc_block_out *o);
-
-/* Lane j of a block's results as the scalar call's struct. */
-static inline void mfmc_mc_block_lane(const mfmc_mc_block_out *o, size_t j, mfmc_mc_forces *f)
-{
-#define MFMC_MC_LANE_FIELD(x) f->x = o->x[j];
-    MFMC_MC_FORCES_DOUBLES(MFMC_MC_LANE_FIELD)
-#undef MFMC_MC_LANE_FIELD
-}
 
 #endif /* MFMC_MF_MC_H */

@@ -17,13 +17,14 @@
  * to the printed digits at one operating point; a file sets QSY1 = 0.0140 / 0.0135 to do so
  * (data/README.md).
  */
-double mfmc_rr_legacy(const mfmc_params *p, double fz, double rl, double *fr)
+MFMC_STAGE_FN double mfmc_rr_legacy(const mfmc_params *p, double fz, double rl, double *fr)
 {
     *fr = p->QSY1 * p->LMY;
     return -fz * rl * *fr; /* (A.22): My = -Fz Rl fr */
 }
 
-double mfmc_rr_improved(const mfmc_params *p, double fz, double gamma, double *fr)
+MFMC_STAGE_FN double mfmc_rr_improved(const mfmc_params *p, double fz, double gamma,
+                                      double *fr)
 {
     double g2 = gamma * gamma;
     /* (6.28): fr = qsy1 + qsy5 gamma^2 + qsy6 (Fzw/Fz0) gamma^2 */

@@ -9,34 +9,35 @@
 #include <math.h>
 
 #include "stages.h"
+#include "vmath.h"
 
-double mfmc_slip_vlow(const mfmc_params *p)
+MFMC_STAGE_FN double mfmc_slip_vlow(const mfmc_params *p)
 {
     return p->VXLOW > 1e-3 ? p->VXLOW : 1e-3;
 }
 
-double mfmc_slip_sign(double vx, double vlow)
+MFMC_STAGE_FN double mfmc_slip_sign(double vx, double vlow)
 {
     double d = fabs(vx) > vlow ? fabs(vx) : vlow;
     return vx / d;
 }
 
-void mfmc_slip_steady(double vx, double vy, double omega, double re, double vlow,
-                      mfmc_slip *s)
+MFMC_STAGE_FN void mfmc_slip_steady(double vx, double vy, double omega, double re,
+                                    double vlow, mfmc_slip *s)
 {
     double avx = fabs(vx) > vlow ? fabs(vx) : vlow;
     s->vsx = vx - omega * re;          /* (A.8) */
     s->vsy = vy;                       /* (A.9) */
     /* (A.10) kappa = -Vsx / Vx, with 1/Vx read as sign(Vx) / max(|Vx|, vlow) */
     s->kappa = -s->vsx / avx * mfmc_slip_sign(vx, vlow);
-    s->alpha = atan(s->vsy / avx);     /* (A.11) */
+    s->alpha = vm_atan(s->vsy / avx);  /* (A.11) */
     s->du_dt = 0.0;
     s->dv_dt = 0.0;
 }
 
-void mfmc_slip_transient(double vx, double vy, double omega, double re, double vlow,
-                         double u, double v, double sigma_kappa, double sigma_alpha,
-                         mfmc_slip *s)
+MFMC_STAGE_FN void mfmc_slip_transient(double vx, double vy, double omega, double re,
+                                       double vlow, double u, double v, double sigma_kappa,
+                                       double sigma_alpha, mfmc_slip *s)
 {
     s->vsx = vx - omega * re; /* (A.8) */
     s->vsy = vy;              /* (A.9) */
@@ -48,5 +49,5 @@ void mfmc_slip_transient(double vx, double vy, double omega, double re, double v
     /* (A.26) alpha' = atan(v / sigma_a), [decision] with the sign that makes the steady
      * solution v = -sigma_a Vsy/|Vx| give alpha' = atan(Vsy/|Vx|) = alpha of (A.11): the
      * thesis takes A.24 from the book's adapted-SAE axes, where Vsy has the other sign. */
-    s->alpha = -atan(v / sigma_alpha);
+    s->alpha = -vm_atan(v / sigma_alpha);
 }

@@ -10,6 +10,20 @@
 
 #include "internal.h"
 
+/*
+ * How the stage functions (contact.c, vertical.c, rolling_radius.c, slip.c,
+ * rolling_resistance.c, thesis.c) are compiled: ordinary external functions in libmfmc;
+ * the motorcycle form's batch kernel (mc_batch.c) compiles their source once more with
+ * MFMC_STAGE_FN an always-inlined static function, so that its block loop is one
+ * straight-line body that gcc vectorises -- the scheme of mf6.h.  So the stages call no
+ * libm function (their transcendental functions are vmath.h's, which round alike in a
+ * vector lane and in the scalar call) and have no loop whose trip count depends on the
+ * point.
+ */
+#ifndef MFMC_STAGE_FN
+#define MFMC_STAGE_FN
+#endif
+
 /* ---- evaluate.c: how a call evaluates ------------------------------------------------- */
 
 /* Everything one evaluation needs to know about how to evaluate. */
@@ -51,7 +65,7 @@ typedef struct mfmc_contact {
 /* Height of the lowest point of the undeformed contour below the wheel centre: h at which
  * rho' = 0.  Legacy: rt + (R0 - rt) cos(gamma) (4.1); improved: -uA sin(gamma) +
  * (R0 - b - vA) cos(gamma) (6.9). */
-double mfmc_contact_free_height(const mfmc_geometry *g, int improved, double gamma,
+MFMC_STAGE_FN double mfmc_contact_free_height(const mfmc_geometry *g, int improved, double gamma,
                                 mfmc_contact *c);
 /* The lowest point A of the contour towards a road plane at camber sin s, cos co: (ua, va)
  * in the contour frame (6.6-6.8; the circle: straight below the crown centre); returns the
@@ -59,13 +73,13 @@ double mfmc_contact_free_height(const mfmc_geometry *g, int improved, double gam
  * the cross-section's radius of curvature at A, a^2 b^2 / (a^2 s^2 + b^2 co^2)^(3/2) for
  * the ellipse, rt for the circle.  road_contact.c uses it for the tangent plane of an
  * uneven road and the Jacobian of its iteration. */
-double mfmc_contact_lowest_point(const mfmc_geometry *g, int improved, double s, double co,
+MFMC_STAGE_FN double mfmc_contact_lowest_point(const mfmc_geometry *g, int improved, double s, double co,
                                  double *ua, double *va, double *rc);
 /* The contact routine for a wheel-centre height h (4.1-4.2, 6.2-6.9). */
-void mfmc_contact_from_height(const mfmc_geometry *g, int improved, double gamma, double h,
+MFMC_STAGE_FN void mfmc_contact_from_height(const mfmc_geometry *g, int improved, double gamma, double h,
                               mfmc_contact *c);
 /* The same geometry for a given deflection rho >= 0 (the steady level's inverse). */
-void mfmc_contact_from_deflection(const mfmc_geometry *g, int improved, double gamma,
+MFMC_STAGE_FN void mfmc_contact_from_deflection(const mfmc_geometry *g, int improved, double gamma,
                                   double rho, mfmc_contact *c);
 
 /* ---- vertical.c: vertical load --------------------------------------------------------- */
@@ -73,14 +87,14 @@ void mfmc_contact_from_deflection(const mfmc_geometry *g, int improved, double g
 /* Elastic vertical load for deflection rho >= 0: legacy Cz rho (4.3); improved
  * (1 - qc|gamma|)(qfz1 rho/R0 + qfz2 (rho/R0)^2) Fz0 (6.11).  *cz (may be NULL) receives
  * the tangent stiffness dFz/drho. */
-double mfmc_vertical_elastic(const mfmc_geometry *g, int improved, double gamma, double rho,
+MFMC_STAGE_FN double mfmc_vertical_elastic(const mfmc_geometry *g, int improved, double gamma, double rho,
                              double *cz);
 /* Inverse of mfmc_vertical_elastic: the deflection that carries fz >= 0. */
-double mfmc_vertical_deflection(const mfmc_geometry *g, int improved, double gamma,
+MFMC_STAGE_FN double mfmc_vertical_deflection(const mfmc_geometry *g, int improved, double gamma,
                                 double fz);
 /* Load with damping Kz drho/dt (4.3, [decision] also improved), faded in over the first
  * millimetre of deflection so that the load is continuous at lift-off, and never < 0. */
-double mfmc_vertical_load(const mfmc_geometry *g, int improved, double gamma, double rho,
+MFMC_STAGE_FN double mfmc_vertical_load(const mfmc_geometry *g, int improved, double gamma, double rho,
                           double drho_dt, double *cz);
 /* MF-Swift factor of (6.10): 1 + qv2 |Omega R0/V0| - (qFcx Fx/Fz0)^2 - (qFcy Fy/Fz0)^2,
  * floored at 0.1 so that the stiffness stays positive.  Inline: the vectorised batch's
@@ -99,7 +113,7 @@ static inline double mfmc_vertical_swift_factor(const mfmc_params *p, double ome
 /* Legacy (4.7-4.9): R0 - rhoFz0 (D atan(B rhod) + F rhod).  Improved (6.13-6.17):
  * Reo - rhoFz0 (D atan(B rhod) + F rhod) cos(gamma), with cos(gamma) as the contact
  * routine formed it (mfmc_contact.cos_gamma). */
-double mfmc_rolling_radius(const mfmc_geometry *g, const mfmc_params *p, int improved,
+MFMC_STAGE_FN double mfmc_rolling_radius(const mfmc_geometry *g, const mfmc_params *p, int improved,
                            double cos_gamma, double rho, double reo);
 
 /* ---- slip.c: slip quantities -------------------------------------------------------------- */
@@ -112,18 +126,18 @@ typedef struct mfmc_slip {
 } mfmc_slip;
 
 /* Speed below which the slips are regularised: max(VXLOW, 1e-3) [m/s]. */
-double mfmc_slip_vlow(const mfmc_params *p);
+MFMC_STAGE_FN double mfmc_slip_vlow(const mfmc_params *p);
 /* A continuous sign of vx: vx / max(|vx|, vlow). */
-double mfmc_slip_sign(double vx, double vlow);
+MFMC_STAGE_FN double mfmc_slip_sign(double vx, double vlow);
 /* Steady slips (A.8-A.11) from the contact-point velocity and the spin. */
-void mfmc_slip_steady(double vx, double vy, double omega, double re, double vlow,
+MFMC_STAGE_FN void mfmc_slip_steady(double vx, double vy, double omega, double re, double vlow,
                       mfmc_slip *s);
 /* Transient slips (A.23-A.26): kappa', alpha' from the deflections u, v and their rates. */
-void mfmc_slip_transient(double vx, double vy, double omega, double re, double vlow,
+MFMC_STAGE_FN void mfmc_slip_transient(double vx, double vy, double omega, double re, double vlow,
                          double u, double v, double sigma_kappa, double sigma_alpha,
                          mfmc_slip *s);
 
-/* ---- evaluate.c: the wheel level up to its Magic Formula ------------------------------- */
+/* ---- thesis.c, evaluate.c: the geometry before the Magic Formula ------------------------ */
 
 /* A wheel state's geometry and load (mfmc_wheel_geometry): what mfmc_eval_wheel forms
  * before the MF-Swift step, shared with the batch. */
@@ -135,42 +149,24 @@ typedef struct mfmc_wheel_state {
     double re;              /* effective rolling radius (4.7, 6.13-6.17) */
     int swift;              /* (6.10) applies */
     mfmc_slip sl;           /* steady-state slips (A.8-A.12) when not transient or swift */
-    int flags;              /* mfmc_wheel_prepare: the MF-Swift pass's MFMC_FLAG_* */
+    int flags;              /* the MF-Swift pass's MFMC_FLAG_* (evaluate.c), else 0 */
 } mfmc_wheel_state;
 
-/* The contact, the vertical load, Re and the steady-state slips of a checked wheel-state
- * point for setup s. */
+/* thesis.c: the contact, the vertical load, Re and the steady-state slips of a checked
+ * wheel-state point for model (MFMC_MODEL_*) on geometry g (the standard model's: the
+ * tyre's g_std), the tyre mounted with mirror (+-1, mfmc_setup). */
+MFMC_STAGE_FN void mfmc_wheel_state_of(const mfmc_geometry *g, const mfmc_params *p,
+                                       int model, double mirror, const mfmc_wheel_input *in,
+                                       mfmc_wheel_state *w);
+/* thesis.c: the steady level's contact at a known load fz >= 0 (the inverse of 4.3 |
+ * 6.11, then 4.1-4.2 | 6.2-6.9 at that deflection), with the vertical stiffness *cz and
+ * the rolling radius *re (4.7 | 6.13-6.17). */
+MFMC_STAGE_FN void mfmc_steady_contact(const mfmc_geometry *g, const mfmc_params *p,
+                                       int improved, double gamma, double fz,
+                                       mfmc_contact *c, double *cz, double *re);
+/* mfmc_wheel_state_of for the tyre and setup s of a call. */
 void mfmc_wheel_geometry(const mfmc_tyre *t, const mfmc_setup *s, const mfmc_wheel_input *in,
                          mfmc_wheel_state *w);
-/* mfmc_wheel_geometry, then the MF-Swift step of (6.10) applied to w->fz and w->cz (when it
- * applies; its pass's flags in w->flags): what mfmc_eval_wheel has before its point. */
-void mfmc_wheel_prepare(const mfmc_tyre *t, const mfmc_setup *s, const mfmc_wheel_input *in,
-                        mfmc_wheel_state *w);
-
-/* The public calls with the motorcycle form's forces given (pre, from the batch kernel,
- * mc_batch.c, evaluated at the inputs mfmc_mc_steady_inputs / mfmc_mc_wheel_inputs form;
- * NULL: evaluated in the call, as mfmc_eval_steady / mfmc_eval_wheel do), and at the wheel
- * level the point's mfmc_wheel_prepare state (geo, NULL: formed in the call).  The wheel
- * level's pre is for steady-state slips only; pre is only for a point that passed
- * mfmc_steady_input_ok / mfmc_wheel_input_ok (the call does not test it again). */
-typedef struct mfmc_mc_given {
-    mfmc_setup setup; /* the call's setup (mfmc_eval_resolve) */
-    double q[4];      /* fz, kappa, alpha, gamma after the input limits */
-    int flags;        /* the limits' MFMC_FLAG_CLIP_* bits (mfmc_mc_input_limits) */
-    mfmc_mc_forces f; /* mfmc_mc_eval at q (and the point's vx) */
-} mfmc_mc_given;
-int mfmc_eval_steady_given(mfmc_tyre *t, const mfmc_options *opt,
-                           const mfmc_steady_input *in, const mfmc_mc_given *pre,
-                           mfmc_result *out);
-int mfmc_eval_wheel_given(mfmc_tyre *t, const mfmc_options *opt, const mfmc_wheel_input *in,
-                          const mfmc_wheel_state *geo, const mfmc_mc_given *pre,
-                          mfmc_result *out);
-/* The motorcycle form's inputs of a checked point after the input limits (g->q, g->flags),
- * as the two calls above form them for setup s; the wheel level's also its state *w. */
-void mfmc_mc_steady_inputs(const mfmc_tyre *t, const mfmc_setup *s,
-                           const mfmc_steady_input *in, mfmc_mc_given *g);
-void mfmc_mc_wheel_inputs(const mfmc_tyre *t, const mfmc_setup *s, const mfmc_wheel_input *in,
-                          mfmc_wheel_state *w, mfmc_mc_given *g);
 
 /* The members of a thesis-pipeline point known before its Magic Formula: the inputs as
  * given, the contact c, the vertical stiffness cz, the rolling radius re, the spin (the
@@ -203,6 +199,43 @@ static inline void mfmc_point_begin(const mfmc_params *p, double fz, double kapp
     r->alpha_used = alpha;
     r->gamma_used = gamma;
     r->pressure_used = pressure != 0.0 ? pressure : p->INFLPRES;
+}
+
+/* A thesis-pipeline point at lift-off (fz <= 0), after mfmc_point_begin: no force, the
+ * flag, the pressure used, sigma_kappa (the motorcycle form's constant, else 0) and the
+ * (zero) C-axis wrench with the model's transfer radius (R0 improved, Rl legacy). */
+static inline void mfmc_thesis_liftoff(int improved, double r0, double sigmax,
+                                       const mfmc_contact *c, mfmc_result *r)
+{
+    r->flags |= MFMC_FLAG_LIFTOFF;
+    r->pressure = r->pressure_used;
+    r->sigmax = sigmax;
+    mfmc_result_w_to_c(r, c->sin_gamma, c->cos_gamma, improved ? r0 : c->rl);
+}
+
+/* The moments of a thesis-pipeline point once its Magic Formula has run: improved, the
+ * rolling resistance my and the MF aligning moment mz are T-axis moments (6.20-6.21),
+ * rotated to W (6.22-6.23) and transferred to C with R0 (6.24); legacy, they are W-axis
+ * moments, their T-axis form by the inverse rotation (as mfmc_axes_w_to_t_moments), the
+ * transfer with Rl.  fr: the rolling-resistance coefficient. */
+static inline void mfmc_thesis_moments(int improved, double r0, double my, double mz,
+                                       double fr, const mfmc_contact *c, mfmc_result *r)
+{
+    double radius;
+    if (improved) {
+        r->myt = my;
+        r->mzt = mz;
+        mfmc_rotate_t_to_w(r->myt, r->mzt, c->sin_gamma, c->cos_gamma, &r->my,
+                           &r->mz);                                      /* (6.22-6.23) */
+        radius = r0;                                                     /* (6.24) */
+    } else {
+        r->my = my;
+        r->mz = mz;
+        mfmc_rotate_t_to_w(r->my, r->mz, -c->sin_gamma, c->cos_gamma, &r->myt, &r->mzt);
+        radius = c->rl; /* legacy transfer with the loaded radius */
+    }
+    r->fr = fr;
+    mfmc_result_w_to_c(r, c->sin_gamma, c->cos_gamma, radius);
 }
 
 /* The MF 5.2/6.x outputs a thesis-pipeline point takes from the family's result m
@@ -261,9 +294,72 @@ int mfmc_mf6_legacy_point_v3(const mfmc_mf6_const *c, const mfmc_params *p, int 
 /* ---- rolling_resistance.c ------------------------------------------------------------------ */
 
 /* Legacy (A.22, 4.11): Myw = -Fzw Rl fr with fr = QSY1 (times LMY). */
-double mfmc_rr_legacy(const mfmc_params *p, double fz, double rl, double *fr);
+MFMC_STAGE_FN double mfmc_rr_legacy(const mfmc_params *p, double fz, double rl, double *fr);
 /* Improved (6.27-6.28): Mrr = -Fzw R0 lambda_my (qsy1 + qsy5 gamma^2 +
  * qsy6 (Fzw/Fz0) gamma^2), the moment about yt. */
-double mfmc_rr_improved(const mfmc_params *p, double fz, double gamma, double *fr);
+MFMC_STAGE_FN double mfmc_rr_improved(const mfmc_params *p, double fz, double gamma, double *fr);
+
+/* ---- mc_point.c: the motorcycle form in the thesis pipeline ------------------------------ */
+
+/* Compiled as the motorcycle form is (mf_mc.h, MFMC_MC_FN): in libmfmc, again as
+ * x86-64-v3 code (mc_scalar_v3.c, the _v3 entries) and inlined into the batch kernel
+ * (mc_batch.c), so that a batch lane gives the scalar call's doubles. */
+
+/* One point of a FITTYP 97 tyre in the legacy or improved model (improved) with a known
+ * load fz >= 0: mfmc_point_begin, lift-off, the input limits (checks: the use mode's
+ * hundreds digit is 1), the form, the rolling resistance (A.22 | 6.27-6.28, reversed with
+ * the continuous sign of Vx) and the moments and transfer (mfmc_thesis_moments).  c, cz,
+ * re: the contact, vertical stiffness and rolling radius; r0 the tyre's R0.  *r must be
+ * cleared; writes its doubles and ORs its flags (model: the caller's). */
+MFMC_MC_FN void mfmc_mc_thesis_point(const mfmc_mc_const *mc, const mfmc_params *p,
+                                     double r0, int improved, int checks, double fz,
+                                     double kappa, double alpha, double gamma, double vx,
+                                     double phit, double pressure, double omega,
+                                     int has_omega, const mfmc_contact *c, double cz,
+                                     double re, mfmc_result *r);
+/* The steady level of a FITTYP 97 tyre after its checks, inputs mirrored for the tyre's
+ * side: the load floored at 0, mfmc_steady_contact, mfmc_mc_thesis_point into *r (cleared
+ * here; model set); before the mirroring of the result and the sanitiser. */
+MFMC_MC_FN void mfmc_mc_steady_point(const mfmc_mc_const *mc, const mfmc_params *p,
+                                     const mfmc_geometry *g, int improved, int checks,
+                                     double fz, double kappa, double alpha, double gamma,
+                                     double vx, double phit, double pressure, double omega,
+                                     int has_omega, mfmc_result *r);
+/* Their x86-64-v3 builds (mc_scalar_v3.c; mfmc_mc_v3_available). */
+void mfmc_mc_thesis_point_v3(const mfmc_mc_const *mc, const mfmc_params *p, double r0,
+                             int improved, int checks, double fz, double kappa, double alpha,
+                             double gamma, double vx, double phit, double pressure,
+                             double omega, int has_omega, const mfmc_contact *c, double cz,
+                             double re, mfmc_result *r);
+void mfmc_mc_steady_point_v3(const mfmc_mc_const *mc, const mfmc_params *p,
+                             const mfmc_geometry *g, int improved, int checks, double fz,
+                             double kappa, double alpha, double gamma, double vx, double phit,
+                             double pressure, double omega, int has_omega, mfmc_result *r);
+
+/* ---- mc_batch.c: the vectorised batch of the motorcycle form --------------------------- */
+
+/* A block's wheel-level inputs, as mfmc_wheel_input (not mirrored; steady-state slips). */
+typedef struct mfmc_mc_wheel_block_in {
+    double h[MFMC_MF6_BLOCK], dhdt[MFMC_MF6_BLOCK], gamma[MFMC_MF6_BLOCK];
+    double vx[MFMC_MF6_BLOCK], vy[MFMC_MF6_BLOCK], omega[MFMC_MF6_BLOCK];
+    double phit[MFMC_MF6_BLOCK], pressure[MFMC_MF6_BLOCK];
+} mfmc_mc_wheel_block_in;
+
+/* Whether this build and the processor (cpu_level = mfmc_cpu_level()) have the kernels
+ * (x86-64-v3: AVX2; x86-64-v4: AVX-512). */
+int mfmc_mc_block_available(int cpu_level);
+
+/* A block of MFMC_MF6_BLOCK points of a FITTYP 97 tyre (form constants mc, parameters p,
+ * geometry g) in the legacy or improved model, checks and mirror as mfmc_mc_thesis_point
+ * and mfmc_setup: every lane as mfmc_eval_steady / mfmc_eval_wheel (steady-state slips,
+ * no MF-Swift step) after their checks, the same doubles and flags; o->sanitised marks a
+ * lane the sanitiser touched (to be evaluated by the scalar call, which says so), o->status
+ * is MFMC_OK.  A lane whose point fails the checks gives harmless values, not used. */
+void mfmc_mc_steady_block(int cpu_level, const mfmc_mc_const *mc, const mfmc_params *p,
+                          const mfmc_geometry *g, int improved, int checks, double mirror,
+                          const mfmc_mf6_block_in *in, mfmc_mf6_block_out *o);
+void mfmc_mc_wheel_block(int cpu_level, const mfmc_mc_const *mc, const mfmc_params *p,
+                         const mfmc_geometry *g, int improved, int checks, double mirror,
+                         const mfmc_mc_wheel_block_in *in, mfmc_mf6_block_out *o);
 
 #endif /* MFMC_STAGES_H */

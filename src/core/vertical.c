@@ -9,8 +9,8 @@
  * lift-off (a damper cannot pull the tyre onto the road nor jump at first contact). */
 #define MFMC_DAMPING_FADE 1e-3
 
-double mfmc_vertical_elastic(const mfmc_geometry *g, int improved, double gamma, double rho,
-                             double *cz)
+MFMC_STAGE_FN double mfmc_vertical_elastic(const mfmc_geometry *g, int improved, double gamma,
+                                           double rho, double *cz)
 {
     double x, k;
     if (rho <= 0.0) {
@@ -32,8 +32,8 @@ double mfmc_vertical_elastic(const mfmc_geometry *g, int improved, double gamma,
     return k * (g->qfz1 * x + g->qfz2 * x * x); /* (6.11) */
 }
 
-double mfmc_vertical_deflection(const mfmc_geometry *g, int improved, double gamma,
-                                double fz)
+MFMC_STAGE_FN double mfmc_vertical_deflection(const mfmc_geometry *g, int improved,
+                                              double gamma, double fz)
 {
     double k, disc;
     if (fz <= 0.0)
@@ -49,8 +49,8 @@ double mfmc_vertical_deflection(const mfmc_geometry *g, int improved, double gam
     return g->r0 * 2.0 * k / (g->qfz1 + sqrt(disc));
 }
 
-double mfmc_vertical_load(const mfmc_geometry *g, int improved, double gamma, double rho,
-                          double drho_dt, double *cz)
+MFMC_STAGE_FN double mfmc_vertical_load(const mfmc_geometry *g, int improved, double gamma,
+                                        double rho, double drho_dt, double *cz)
 {
     double fe = mfmc_vertical_elastic(g, improved, gamma, rho, cz);
     double fade, fz;
