@@ -7,7 +7,8 @@
 # results stayed right).  Then the x86-64-v3 scalar entries (src/core/mf6_scalar_v3.c),
 # where built: the curves of one point must run as AVX2 vector code (packed divisions on
 # ymm), which is what makes that build faster than the baseline one.  The motorcycle form's
-# batch kernel (src/core/mc_batch.c) is held to the same two rules as mf6_batch.c, and its
+# batch kernels (src/core/mc_batch.c, the whole point) are held to the same two rules as
+# mf6_batch.c, each of the four loops on its own, and its
 # x86-64-v3 scalar entries (src/core/mc_scalar_v3.c) to the rule of mf6_scalar_v3.c.
 # -D OBJDUMP, -D OBJS (the core's objects, separated by '|').
 string(REPLACE "|" ";" objs "${OBJS}")
@@ -88,26 +89,53 @@ endfunction()
 # the curves of one point (src/core/mf6.h)
 check_v3_copy(${obj_v3} mf6_scalar_v3.c "${asm}" mf61_111_avx2)
 
-# The motorcycle form's kernel: packed divisions (its B = K/(C D) quotients, the atan
-# kernels) for each instruction set it is built for, and no call.
+# The motorcycle form's kernels (the whole point: stages, limits, form, rolling resistance,
+# transfer): each of the four loops (steady state and wheel level, legacy and improved
+# model) must hold packed divisions (its B = K/(C D) quotients, the atan kernels) on the
+# registers of each instruction set it is built for, and the object no call.
+# The text of function name in the disassembly text (up to the blank line after it).
+function(function_text text name out)
+  string(FIND "${text}" "<${name}>:" at)
+  if(at EQUAL -1)
+    set(${out} "" PARENT_SCOPE)
+    return()
+  endif()
+  string(SUBSTRING "${text}" ${at} -1 rest)
+  string(FIND "${rest}" "\n\n" end)
+  if(NOT end EQUAL -1)
+    string(SUBSTRING "${rest}" 0 ${end} rest)
+  endif()
+  set(${out} "${rest}" PARENT_SCOPE)
+endfunction()
 disassemble(${obj_mc} asm_mc)
-count_packed_divisions("${asm_mc}" ymm n_ymm_mc)
-count_packed_divisions("${asm_mc}" zmm n_zmm_mc)
+if(asm_mc MATCHES "<mc_steady_legacy_native>:")
+  set(mc_sets "native:ymm|zmm") # one set for a build that itself targets AVX2 or more
+else()
+  set(mc_sets "avx2:ymm" "avx512:zmm")
+endif()
+foreach(kernel mc_steady_legacy mc_steady_improved mc_wheel_legacy mc_wheel_improved)
+  foreach(set ${mc_sets})
+    string(REGEX REPLACE ":.*$" "" suffix "${set}")
+    string(REGEX REPLACE "^[^:]*:" "" reg "${set}")
+    function_text("${asm_mc}" ${kernel}_${suffix} body)
+    if(body STREQUAL "")
+      message(FATAL_ERROR "mc_batch.c: no function ${kernel}_${suffix}")
+    endif()
+    string(REGEX MATCHALL "vdivpd[^\n]*%(${reg})" hits "${body}")
+    list(LENGTH hits n)
+    message("mc_batch.c: ${kernel}_${suffix}: ${n} packed divisions on ${reg}")
+    if(n EQUAL 0)
+      message(FATAL_ERROR "the motorcycle batch kernel ${kernel}_${suffix} is not vectorised")
+    endif()
+  endforeach()
+endforeach()
 string(REGEX MATCHALL "\n[ \t]*[0-9a-f]+:[ \t]+call[^\n]*" calls_mc "${asm_mc}")
 list(LENGTH calls_mc n_calls_mc)
-message("mc_batch.c: ${n_ymm_mc} packed divisions on ymm, ${n_zmm_mc} on zmm, "
-        "${n_calls_mc} call instructions")
-if(asm_mc MATCHES "<mc_block_native>:")
-  if(n_ymm_mc EQUAL 0 AND n_zmm_mc EQUAL 0)
-    message(FATAL_ERROR "the motorcycle batch kernel is not vectorised")
-  endif()
-elseif(n_ymm_mc EQUAL 0 OR n_zmm_mc EQUAL 0)
-  message(FATAL_ERROR "the motorcycle batch kernel is not vectorised for AVX2 and AVX-512")
-endif()
+message("mc_batch.c: ${n_calls_mc} call instructions")
 if(NOT n_calls_mc EQUAL 0)
   message(FATAL_ERROR "the motorcycle batch kernel calls out of line:${calls_mc}")
 endif()
 
 # The motorcycle form's x86-64-v3 scalar entries: the rounds of one point (mc_curves in
 # src/core/mf_mc.c).
-check_v3_copy(${obj_mc_v3} mc_scalar_v3.c "${asm_mc}" mc_block_avx2)
+check_v3_copy(${obj_mc_v3} mc_scalar_v3.c "${asm_mc}" mc_steady_legacy_avx2)
