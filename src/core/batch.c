@@ -1,14 +1,21 @@
 /*
  * batch.c -- structure-of-arrays evaluation of many points (mfmc/batch.h).
  *
- * Results are bit-identical to the scalar calls.  The standard model of an MF 5.2 / 6.1
- * tyre at steady state (use modes 111 and 121) runs vectorised, a block of points at a time,
- * through mf6_batch.c, which compiles the scalar path's own source as one inlined loop body
- * (mf6.h explains how, vmath.h supplies transcendental functions that vectorise and round
- * like their scalar selves).  Every other case, and every point the kernel hands back (an
- * input error, a value the sanitiser replaced, an unconverged RE-4), runs the scalar call
- * mfmc_eval_steady / mfmc_eval_wheel.  The wanted output fields are listed once per call
- * so the scatter does not test every field of every point.
+ * Results are bit-identical to the scalar calls.  Two families run vectorised, a block of
+ * points at a time, through kernels that compile the scalar path's own source as one
+ * inlined loop body (mf6.h explains how, vmath.h supplies transcendental functions that
+ * vectorise and round like their scalar selves):
+ *   - the standard model of an MF 5.2 / 6.1 tyre, use modes 111 and 121, steady state and
+ *     wheel level with steady-state slips (mf6_batch.c; at the wheel level the contact,
+ *     load, Re and slips are formed point by point here, mfmc_wheel_geometry);
+ *   - a FITTYP 97 tyre in the legacy or improved model, steady state and wheel level with
+ *     steady-state slips (mc_batch.c): the whole point, from the inputs to the mirrored and
+ *     sanitised result, without the MF-Swift step of (6.10).
+ * Their results come back as block arrays (mfmc_mf6_block_out), copied out field by
+ * field.  Every other case, and every point a kernel hands back (an input error, a value
+ * the sanitiser replaced, an unconverged RE-4), runs the scalar call mfmc_eval_steady /
+ * mfmc_eval_wheel.  The wanted output fields are listed once per call so the scatter does
+ * not test every field of every point.
  */
 #include <stddef.h>
 #include <string.h>
@@ -354,6 +361,29 @@ static int wheel_vectorised(mfmc_tyre *t, const mfmc_options *opt,
            (t->p.Q_V2 == 0.0 && t->p.Q_FCX == 0.0 && t->p.Q_FCY == 0.0);
 }
 
+/* A wheel-level block's kernel results into the caller's arrays (copy_out), in point order
+ * the statuses and the points not kept (keep[j] = 0) through the scalar call. */
+static void wheel_block_out(mfmc_tyre *t, const mfmc_options *opt, const mfmc_wheel_batch *in,
+                            size_t i0, size_t m, const mfmc_batch_out *out, const wanted *w,
+                            const mfmc_mf6_block_out *o, const int *keep, int all,
+                            int *total, size_t *fails)
+{
+    copy_out(out, w, o, i0, m, keep, all);
+    for (size_t j = 0; j < m; j++) {
+        mfmc_wheel_input p;
+        mfmc_result r;
+        int st;
+        if (keep[j]) {
+            fold(total, fails, mfmc_result_status(o->flags[j]));
+            continue;
+        }
+        wheel_input_at(in, i0 + j, &p);
+        st = mfmc_eval_wheel(t, opt, &p, &r);
+        scatter(out, w, i0 + j, st, &r);
+        fold(total, fails, st);
+    }
+}
+
 /* Wheel-state points [i0, i0 + m) of a motorcycle tyre through its kernel (mc_batch.c),
  * the whole point vectorised; the points it hands back through the scalar call. */
 static void mc_wheel_block(mfmc_tyre *t, const mfmc_options *opt, const mfmc_setup *s,
@@ -390,25 +420,12 @@ static void mc_wheel_block(mfmc_tyre *t, const mfmc_options *opt, const mfmc_set
         keep[j] = mfmc_wheel_input_ok(&p) && !o.sanitised[j];
         all &= keep[j];
     }
-    copy_out(out, w, &o, i0, m, keep, all);
-    for (size_t j = 0; j < m; j++) {
-        mfmc_wheel_input p;
-        mfmc_result r;
-        int st;
-        if (keep[j]) {
-            fold(total, fails, mfmc_result_status(o.flags[j]));
-            continue;
-        }
-        wheel_input_at(in, i0 + j, &p);
-        st = mfmc_eval_wheel(t, opt, &p, &r);
-        scatter(out, w, i0 + j, st, &r);
-        fold(total, fails, st);
-    }
+    wheel_block_out(t, opt, in, i0, m, out, w, &o, keep, all, total, fails);
 }
 
-/* Wheel-state points [i0, i0 + m) through the kernel: their geometry and load point by
- * point (mfmc_wheel_geometry, which calls libm), the rest a block at a time; the points the
- * kernel hands back through the scalar call. */
+/* Wheel-state points [i0, i0 + m) of an MF 5.2/6.1 tyre through its kernel (mf6_batch.c):
+ * their geometry and load point by point (mfmc_wheel_geometry), the rest a block at a
+ * time; the points the kernel hands back through the scalar call. */
 static void wheel_block(mfmc_tyre *t, const mfmc_options *opt, const mfmc_setup *s,
                         const mfmc_wheel_batch *in, size_t i0, size_t m,
                         const mfmc_batch_out *out, const wanted *w, int *total, size_t *fails)
@@ -467,20 +484,7 @@ static void wheel_block(mfmc_tyre *t, const mfmc_options *opt, const mfmc_setup 
                   !o.sanitised[j] && !(o.flags[j] & MFMC_FLAG_UNCONVERGED);
         all &= keep[j];
     }
-    copy_out(out, w, &o, i0, m, keep, all);
-    for (size_t j = 0; j < m; j++) {
-        mfmc_wheel_input p;
-        mfmc_result r;
-        int st;
-        if (keep[j]) {
-            fold(total, fails, mfmc_result_status(o.flags[j]));
-            continue;
-        }
-        wheel_input_at(in, i0 + j, &p);
-        st = mfmc_eval_wheel(t, opt, &p, &r);
-        scatter(out, w, i0 + j, st, &r);
-        fold(total, fails, st);
-    }
+    wheel_block_out(t, opt, in, i0, m, out, w, &o, keep, all, total, fails);
 }
 
 int mfmc_eval_wheel_batch(mfmc_tyre *t, const mfmc_options *opt, size_t n,
