@@ -377,6 +377,181 @@ static void test_vector_random(void **state)
 }
 
 /*
+ * The motorcycle form's kernels (mc_batch.c: the whole point vectorised, legacy and
+ * improved model, steady state and wheel level with steady-state slips): random points over
+ * the sweep domain -- loads from -0.5 to 3 Fz0 with exact zeros, zero slips, camber up to
+ * +-1.5 rad with exact +-1.5 and beyond 89.5 deg (an error), Vx from -50 to 100 m/s with
+ * exact zeros and values around VXLOW, wheel heights from lift-off (rho < 0) to 0.15 R0,
+ * NaN, Inf and negative pressures mixed in -- in a count that is not a multiple of the
+ * block, with and without the optional arrays, on either side, in use modes with and
+ * without the limit checks; every field, flag and status identical to the bit, failing
+ * points untouched, nfail exact.  A property set with the MF-Swift step (6.10), which the
+ * kernel leaves to the scalar call, rides along (rows .9, .10).
+ */
+enum { MC_STEADY, MC_WHEEL };
+static const struct {
+    const char *id;
+    const char *file;
+    int model, use_mode, side, kind, variant, swift;
+} mc_rows[] = {
+    {"batch m.1 front legacy steady 111", "front_120_70_ZR17.tir", MFMC_MODEL_LEGACY, 111, 0,
+     MC_STEADY, 0, 0},
+    {"batch m.2 front improved steady 111, optional arrays, right", "front_120_70_ZR17.tir",
+     MFMC_MODEL_IMPROVED, 111, -1, MC_STEADY, 1, 0},
+    {"batch m.3 rear legacy steady 211 (no limits), optional arrays, left",
+     "rear_180_55_ZR17.tir", MFMC_MODEL_LEGACY, 211, 1, MC_STEADY, 1, 0},
+    {"batch m.4 rear improved steady 211, right", "rear_180_55_ZR17.tir", MFMC_MODEL_IMPROVED,
+     211, -1, MC_STEADY, 0, 0},
+    {"batch m.5 front legacy wheel 111, optional arrays, left", "front_120_70_ZR17.tir",
+     MFMC_MODEL_LEGACY, 111, 1, MC_WHEEL, 1, 0},
+    {"batch m.6 front improved wheel 111", "front_120_70_ZR17.tir", MFMC_MODEL_IMPROVED, 111,
+     0, MC_WHEEL, 0, 0},
+    {"batch m.7 rear improved wheel 211, optional arrays, right", "rear_180_55_ZR17.tir",
+     MFMC_MODEL_IMPROVED, 211, -1, MC_WHEEL, 1, 0},
+    {"batch m.8 rear legacy wheel 211", "rear_180_55_ZR17.tir", MFMC_MODEL_LEGACY, 211, 0,
+     MC_WHEEL, 0, 0},
+    {"batch m.9 front improved wheel with MF-Swift (scalar path)", "front_120_70_ZR17.tir",
+     MFMC_MODEL_IMPROVED, 111, 0, MC_WHEEL, 1, 1},
+    {"batch m.10 front legacy wheel with MF-Swift keys (no step: kernel)",
+     "front_120_70_ZR17.tir", MFMC_MODEL_LEGACY, 111, -1, MC_WHEEL, 0, 1},
+};
+
+#define NMC 1501
+
+/* One random input of the sweep, with exact zeros (prob. zero) and the special values. */
+static double mc_pick(uint64_t *s, double lo, double hi, double zero)
+{
+    double u = lcg_unit(s);
+    if (u < zero)
+        return 0.0;
+    return lo + (hi - lo) * lcg_unit(s);
+}
+
+static void test_mc_random(void **state)
+{
+    static double a[10][NMC];
+    static mfmc_result ref[NMC];
+    static int ref_st[NMC];
+    static const char *ids[NMC];
+    int want[MFMC_FIELD_COUNT];
+    (void)state;
+    for (int f = 0; f < MFMC_FIELD_COUNT; f++)
+        want[f] = 1;
+    for (size_t k = 0; k < sizeof mc_rows / sizeof mc_rows[0]; k++) {
+        hconfig cfg = {mc_rows[k].id, 1, mc_rows[k].file, mc_rows[k].model,
+                       mc_rows[k].use_mode, 0};
+        mfmc_options o = hconfig_options(&cfg);
+        mfmc_tyre *t = NULL;
+        mfmc_params p;
+        mfmc_batch_out out;
+        cols c;
+        uint64_t seed = 20261219u + k;
+        size_t nfail = 0, expect_fail = 0;
+        const int var = mc_rows[k].variant;
+        MFMC_CHECK_STATUS(mc_rows[k].id, hconfig_load(&cfg, &t), MFMC_OK);
+        if (mc_rows[k].swift) {
+            char err[300];
+            p = *mfmc_tyre_params(t);
+            p.Q_V2 = 0.04;
+            p.Q_FCX = 0.3;
+            p.Q_FCY = 0.4;
+            mfmc_tyre_free(&t);
+            MFMC_CHECK_STATUS(mc_rows[k].id, mfmc_tyre_create(&p, NULL, &t, err, sizeof err),
+                              MFMC_OK);
+        }
+        p = *mfmc_tyre_params(t);
+        o.side = mc_rows[k].side;
+        for (size_t i = 0; i < NMC; i++) {
+            double u = lcg_unit(&seed);
+            memset(&ref[i], 0, sizeof ref[i]);
+            ids[i] = "random point";
+            if (mc_rows[k].kind == MC_STEADY) {
+                mfmc_steady_input si;
+                memset(&si, 0, sizeof si);
+                si.fz = a[0][i] = p.FNOMIN * mc_pick(&seed, -0.5, 3.0, 0.04);
+                si.kappa = a[1][i] = mc_pick(&seed, -1.0, 1.0, 0.1);
+                si.alpha = a[2][i] = mc_pick(&seed, -85.0, 85.0, 0.1) * DEG;
+                si.gamma = a[3][i] = mc_pick(&seed, -1.5, 1.5, 0.05);
+                si.vx = a[4][i] = mc_pick(&seed, -50.0, 100.0, 0.05);
+                a[5][i] = mc_pick(&seed, -0.2, 0.2, 0.0);
+                a[6][i] = p.INFLPRES * mc_pick(&seed, 0.5, 1.5, 0.1);
+                a[7][i] = si.vx * (1.0 + si.kappa) / p.UNLOADED_RADIUS;
+                if (u < 0.08)
+                    si.vx = a[4][i] = p.VXLOW * (-1.5 + 3.0 * lcg_unit(&seed));
+                else if (u < 0.1)
+                    si.gamma = a[3][i] = u < 0.09 ? 1.5 : -1.5;
+                else if (u > 0.995)
+                    si.gamma = a[3][i] = 89.9 * DEG; /* EDOMAIN */
+                else if (u > 0.99)
+                    a[6][i] = -1000.0; /* EDOMAIN when given */
+                else if (u > 0.985)
+                    si.kappa = a[1][i] = NAN;
+                else if (u > 0.98)
+                    a[7][i] = INFINITY; /* EDOMAIN when given */
+                if (var) {
+                    si.phit = a[5][i];
+                    si.pressure = a[6][i];
+                    si.omega = a[7][i];
+                    si.has_omega = 1;
+                }
+                ref_st[i] = mfmc_eval_steady(t, &o, &si, &ref[i]);
+            } else {
+                mfmc_wheel_input w;
+                double g = mc_pick(&seed, -1.5, 1.5, 0.05);
+                double rho = p.UNLOADED_RADIUS * mc_pick(&seed, -0.05, 0.15, 0.02);
+                memset(&w, 0, sizeof w);
+                if (u < 0.1 && u >= 0.08)
+                    g = u < 0.09 ? 1.5 : -1.5;
+                w.h = a[0][i] = (p.UNLOADED_RADIUS - rho) * cos(g);
+                w.gamma = a[2][i] = g;
+                w.vx = a[3][i] = mc_pick(&seed, -50.0, 100.0, 0.05);
+                if (u < 0.04)
+                    w.vx = a[3][i] = p.VXLOW * (-1.5 + 3.0 * lcg_unit(&seed));
+                w.vy = a[4][i] = mc_pick(&seed, -30.0, 30.0, 0.15);
+                /* about free rolling, and exactly w.vx / R0 (zero slip near) in some */
+                w.omega = a[5][i] = w.vx / p.UNLOADED_RADIUS *
+                                    (u > 0.5 ? 1.0 : mc_pick(&seed, 0.0, 2.0, 0.05));
+                a[1][i] = mc_pick(&seed, -2.0, 2.0, 0.2);
+                a[6][i] = mc_pick(&seed, -0.2, 0.2, 0.0);
+                a[7][i] = p.INFLPRES * mc_pick(&seed, 0.5, 1.5, 0.1);
+                if (u > 0.995)
+                    w.gamma = a[2][i] = -89.9 * DEG; /* EDOMAIN */
+                else if (u > 0.99)
+                    a[7][i] = -1000.0; /* EDOMAIN when given */
+                else if (u > 0.985)
+                    w.h = a[0][i] = NAN;
+                else if (u > 0.98)
+                    w.vy = a[4][i] = INFINITY;
+                if (var) {
+                    w.dhdt = a[1][i];
+                    w.phit = a[6][i];
+                    w.pressure = a[7][i];
+                }
+                ref_st[i] = mfmc_eval_wheel(t, &o, &w, &ref[i]);
+            }
+            if (ref_st[i] != MFMC_OK && ref_st[i] != MFMC_WARNING)
+                expect_fail++;
+        }
+        cols_alloc(&c, NMC);
+        cols_bind(&c, want, &out);
+        if (mc_rows[k].kind == MC_STEADY) {
+            mfmc_steady_batch in = {a[0], a[1], a[2], a[3], a[4], var ? a[5] : NULL,
+                                    var ? a[6] : NULL, var ? a[7] : NULL};
+            (void)mfmc_eval_steady_batch(t, &o, NMC, &in, &out, &nfail);
+        } else {
+            mfmc_wheel_batch in = {a[0], var ? a[1] : NULL, a[2], a[3], a[4], a[5],
+                                   var ? a[6] : NULL, var ? a[7] : NULL, NULL, NULL};
+            (void)mfmc_eval_wheel_batch(t, &o, NMC, &in, &out, &nfail);
+        }
+        assert_true(expect_fail > 0); /* the rows include failing points */
+        assert_int_equal(nfail, expect_fail);
+        compare(mc_rows[k].id, ids, NMC, &c, want, ref, ref_st);
+        cols_free(&c);
+        mfmc_tyre_free(&t);
+    }
+}
+
+/*
  * Sizes and layouts (issue 17): the batch copies its results out a field at a time, so
  * every size -- one partial block, many blocks, a remainder -- and arrays that sit 8 bytes
  * past page boundaries (unaligned for the vector code, all in the same cache sets) must
@@ -421,6 +596,14 @@ static const struct {
     {"batch l.15 mc97 front legacy wheel, N = 129, malloc, left side", 0, 0, K_WHEEL,
      L_MALLOC, 1, 129},
     {"batch l.16 mc97 rear legacy transient wheel, N = 100", 2, 0, K_TRANSIENT, L_ODD, 0, 100},
+    {"batch l.17 mc97 rear improved steady 211, N = 20000, malloc, left side", 3, 211,
+     K_STEADY, L_MALLOC, 1, 20000},
+    {"batch l.18 mc97 rear legacy wheel 211, N = 20001, odd offsets, right side", 2, 211,
+     K_WHEEL, L_ODD, -1, 20001},
+    {"batch l.19 mc97 front improved wheel, N = 31 (under a block), malloc", 1, 0, K_WHEEL,
+     L_MALLOC, 0, 31},
+    {"batch l.20 mc97 front legacy steady, N = 33, odd offsets", 0, 0, K_STEADY, L_ODD, 0,
+     33},
 };
 
 /* n doubles 8 bytes past a page boundary (L_ODD) or from malloc; *base for free(). */
@@ -664,6 +847,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_identical),
         cmocka_unit_test(test_vector_random),
+        cmocka_unit_test(test_mc_random),
         cmocka_unit_test(test_layouts),
         cmocka_unit_test(test_arguments),
     };
