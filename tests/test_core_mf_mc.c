@@ -21,7 +21,9 @@
  *   mcmf 14    what each lambda scale factor multiplies (expected values by hand from
  *              the value table)
  *   mcmf 15    the x86-64-v3 build of the entries (mc_scalar_v3.c) against the baseline
- *              ones, every double bit for bit, and mfmc_mc_forces_only against
+ *              ones, every double bit for bit (the form, and its point in the thesis
+ *              pipeline, mfmc_mc_steady_point, both models, with and without the limit
+ *              checks: every result double and the flags), and mfmc_mc_forces_only against
  *              mfmc_mc_eval's Fx, Fy (its contract: exactly those doubles), over grids
  *              that include the shortcuts (kappa = 0, gamma = 0, Fz <= 0) and the limits
  */
@@ -30,6 +32,8 @@
 #include <string.h>
 
 #include "internal.h"
+#include "mfmc/batch.h"
+#include "stages.h"
 #include "testutil.h"
 
 #define PI 3.14159265358979323846
@@ -755,8 +759,14 @@ static void test_v3_entries(void **state)
     for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
         mfmc_params p;
         mfmc_mc_const c;
+        mfmc_tyre *tyre = NULL;
+        char err[256];
         size_t npts = 0;
         prepare_set(rows[i].set, &p, &c);
+        p.MC_CONTOUR_A = 0.5; /* the improved model's contour (fractions of WIDTH) */
+        p.MC_CONTOUR_B = 0.6667;
+        MFMC_CHECK_STATUS(rows[i].id, mfmc_tyre_create(&p, NULL, &tyre, err, sizeof err),
+                          MFMC_OK);
         for (int l = 0; l < 4; l++)
             for (int ik = 0; ik < 9; ik++)
                 for (int ia = 0; ia < 9; ia++)
@@ -781,8 +791,28 @@ static void test_v3_entries(void **state)
                         mfmc_mc_forces_only_v3(&c, fz, k, a, g, &fx, &fy);
                         expect_bits(rows[i].id, "v3 forces_only Fx", fx, base.fx, fz, k, a, g);
                         expect_bits(rows[i].id, "v3 forces_only Fy", fy, base.fy, fz, k, a, g);
+                        /* the point in the thesis pipeline (mc_point.c), both models, with
+                         * and without the limit checks: every double and the flags */
+                        for (int m = 0; m < 4; m++) {
+                            mfmc_result rb, rv;
+                            const int improved = m & 1, checks = m >> 1;
+                            mfmc_mc_steady_point(&tyre->mc, &tyre->p, &tyre->g, improved,
+                                                 checks, fz, k, a, g, rows[i].vx, 0.0, 0.0,
+                                                 0.0, 0, &rb);
+                            memset(&rv, 0x5a, sizeof rv);
+                            mfmc_mc_steady_point_v3(&tyre->mc, &tyre->p, &tyre->g, improved,
+                                                    checks, fz, k, a, g, rows[i].vx, 0.0, 0.0,
+                                                    0.0, 0, &rv);
+                            for (int f = 0; f < MFMC_FIELD_COUNT; f++)
+                                expect_bits(rows[i].id, mfmc_field_name(f),
+                                            mfmc_result_field(&rv, f),
+                                            mfmc_result_field(&rb, f), fz, k, a, g);
+                            assert_int_equal(rv.flags, rb.flags);
+                            assert_int_equal(rv.model, rb.model);
+                        }
                     }
         assert_int_equal(npts, 4 * 9 * 9 * 9);
+        mfmc_tyre_free(&tyre);
     }
 }
 
