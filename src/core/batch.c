@@ -261,19 +261,24 @@ static void steady_block(mfmc_tyre *t, const mfmc_options *opt, const mfmc_setup
         mfmc_mf6_steady_block(t->cpu_level, &t->mf6, &t->p, t->family, s->use_mode,
                               s->mirror, &b, &o);
     for (size_t j = 0; j < m; j++) {
-        mfmc_steady_input p;
-        memset(&p, 0, sizeof p);
-        p.fz = b.fz[j];
-        p.kappa = b.kappa[j];
-        p.alpha = b.alpha[j];
-        p.gamma = b.gamma[j];
-        p.vx = b.vx[j];
-        p.phit = b.phit[j];
-        p.pressure = b.pressure[j];
-        p.omega = b.omega[j];
-        p.has_omega = b.has_omega[j];
-        keep[j] = mfmc_steady_input_ok(&p) && !o.sanitised[j] &&
-                  !(o.flags[j] & MFMC_FLAG_UNCONVERGED);
+        if (t->family == MFMC_FAMILY_MC) {
+            /* the motorcycle kernel has run the point checks (its lane's status) */
+            keep[j] = o.status[j] == MFMC_OK && !o.sanitised[j];
+        } else {
+            mfmc_steady_input p;
+            memset(&p, 0, sizeof p);
+            p.fz = b.fz[j];
+            p.kappa = b.kappa[j];
+            p.alpha = b.alpha[j];
+            p.gamma = b.gamma[j];
+            p.vx = b.vx[j];
+            p.phit = b.phit[j];
+            p.pressure = b.pressure[j];
+            p.omega = b.omega[j];
+            p.has_omega = b.has_omega[j];
+            keep[j] = mfmc_steady_input_ok(&p) && !o.sanitised[j] &&
+                      !(o.flags[j] & MFMC_FLAG_UNCONVERGED);
+        }
         all &= keep[j];
     }
     copy_out(out, w, &o, i0, m, keep, all);
@@ -407,17 +412,8 @@ static void mc_wheel_block(mfmc_tyre *t, const mfmc_options *opt, const mfmc_set
     mfmc_mc_wheel_block(t->cpu_level, &t->mc, &t->p, &t->g, s->model == MFMC_MODEL_IMPROVED,
                         s->use_mode / 100 == 1, s->mirror, &b, &o);
     for (size_t j = 0; j < m; j++) {
-        mfmc_wheel_input p;
-        memset(&p, 0, sizeof p);
-        p.h = b.h[j];
-        p.dhdt = b.dhdt[j];
-        p.gamma = b.gamma[j];
-        p.vx = b.vx[j];
-        p.vy = b.vy[j];
-        p.omega = b.omega[j];
-        p.phit = b.phit[j];
-        p.pressure = b.pressure[j];
-        keep[j] = mfmc_wheel_input_ok(&p) && !o.sanitised[j];
+        /* the kernel has run the point checks (its lane's status) */
+        keep[j] = o.status[j] == MFMC_OK && !o.sanitised[j];
         all &= keep[j];
     }
     wheel_block_out(t, opt, in, i0, m, out, w, &o, keep, all, total, fails);

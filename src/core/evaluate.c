@@ -160,19 +160,6 @@ static int thesis_point(mfmc_tyre *t, const mfmc_setup *s, double fz, double kap
     return st;
 }
 
-static int finite_steady(const mfmc_steady_input *in)
-{
-    return isfinite(in->fz) && isfinite(in->kappa) && isfinite(in->alpha) &&
-           isfinite(in->gamma) && isfinite(in->vx) && isfinite(in->phit) &&
-           isfinite(in->pressure) && (!in->has_omega || isfinite(in->omega));
-}
-
-int mfmc_steady_input_ok(const mfmc_steady_input *in)
-{
-    /* the point checks of begin() below, without their messages */
-    return finite_steady(in) && !(in->pressure < 0.0) && !(fabs(in->gamma) > MFMC_GAMMA_MAX);
-}
-
 /* The checks shared by both levels, then the setup of the call. */
 static int begin(mfmc_tyre *t, const mfmc_options *opt, const char *name, int have_io,
                  int finite, double pressure, double gamma, mfmc_setup *s)
@@ -224,7 +211,7 @@ int mfmc_eval_steady(mfmc_tyre *t, const mfmc_options *opt, const mfmc_steady_in
 
     if (!t)
         return MFMC_EINVAL;
-    st = begin(t, opt, "mfmc_eval_steady", in && out, in && finite_steady(in),
+    st = begin(t, opt, "mfmc_eval_steady", in && out, in && mfmc_steady_finite(in),
                in ? in->pressure : 0.0, in ? in->gamma : 0.0, &s);
     if (st != MFMC_OK)
         return st;
@@ -268,14 +255,6 @@ int mfmc_eval_steady(mfmc_tyre *t, const mfmc_options *opt, const mfmc_steady_in
     return finish(&s, st, &r, out);
 }
 
-static int finite_wheel(const mfmc_wheel_input *in)
-{
-    return isfinite(in->h) && isfinite(in->dhdt) && isfinite(in->gamma) &&
-           isfinite(in->vx) && isfinite(in->vy) && isfinite(in->omega) &&
-           isfinite(in->phit) && isfinite(in->pressure) &&
-           (!in->transient || (isfinite(in->u) && isfinite(in->v)));
-}
-
 /* Relaxation lengths at (fz, gamma): they do not depend on the slips in either family,
  * so they are those of the Magic Formula at zero slip, computed without the rest of it:
  * RX-3 / RX-4 (MF 5.2/6.x, mfmc_mf6_relaxation) or sigma_alpha = Ky (c1 + c2 V + c3 V^2),
@@ -304,12 +283,6 @@ static void relaxation_lengths(mfmc_tyre *t, const mfmc_setup *s, double fz, dou
     /* a floor keeps A.23-A.24 well posed at lift-off and for stiff property sets */
     *sk = sx > 1e-4 ? sx : 1e-4;
     *sa = sy > 1e-4 ? sy : 1e-4;
-}
-
-int mfmc_wheel_input_ok(const mfmc_wheel_input *in)
-{
-    /* the point checks of begin() below, without their messages */
-    return finite_wheel(in) && !(in->pressure < 0.0) && !(fabs(in->gamma) > MFMC_GAMMA_MAX);
 }
 
 void mfmc_wheel_geometry(const mfmc_tyre *t, const mfmc_setup *s, const mfmc_wheel_input *in,
@@ -368,7 +341,7 @@ int mfmc_eval_wheel(mfmc_tyre *t, const mfmc_options *opt, const mfmc_wheel_inpu
 
     if (!t)
         return MFMC_EINVAL;
-    st = begin(t, opt, "mfmc_eval_wheel", in && out, in && finite_wheel(in),
+    st = begin(t, opt, "mfmc_eval_wheel", in && out, in && mfmc_wheel_finite(in),
                in ? in->pressure : 0.0, in ? in->gamma : 0.0, &s);
     if (st != MFMC_OK)
         return st;

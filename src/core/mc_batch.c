@@ -40,21 +40,27 @@
 #include "thesis.c"
 #include "mc_point.c"
 
-/* One lane of the steady level: mfmc_eval_steady after its checks (evaluate.c). */
+/* One lane of the steady level: mfmc_eval_steady (evaluate.c), its point checks giving the
+ * lane's status. */
 MC_LANE void steady_lane(const mfmc_mc_const *mc, const mfmc_params *p, const mfmc_geometry *g,
                          int improved, int checks, double mirror, const mfmc_mf6_block_in *in,
                          size_t j, mfmc_mf6_block_out *o)
 {
+    const mfmc_steady_input si = {in->fz[j],    in->kappa[j],    in->alpha[j],
+                                  in->gamma[j], in->vx[j],       in->phit[j],
+                                  in->pressure[j], in->omega[j], in->has_omega[j]};
     mfmc_result r;
-    mfmc_mc_steady_point(mc, p, g, improved, checks, in->fz[j], in->kappa[j],
-                         in->alpha[j] * mirror, in->gamma[j] * mirror, in->vx[j],
-                         in->phit[j] * mirror, in->pressure[j], in->omega[j],
-                         in->has_omega[j], &r);
-    mfmc_mf6_block_store(&r, mirror, MFMC_OK, j, o);
+    mfmc_mc_steady_point(mc, p, g, improved, checks, si.fz, si.kappa, si.alpha * mirror,
+                         si.gamma * mirror, si.vx, si.phit * mirror, si.pressure, si.omega,
+                         si.has_omega, &r);
+    /* (a point that fails the checks gives harmless doubles, not used: batch.c runs the
+     * scalar call, which says why) */
+    mfmc_mf6_block_store(&r, mirror, mfmc_steady_input_ok(&si) ? MFMC_OK : MFMC_EDOMAIN, j,
+                         o);
 }
 
-/* One lane of the wheel level: mfmc_eval_wheel after its checks with steady-state slips
- * and without the MF-Swift step (evaluate.c, the same steps). */
+/* One lane of the wheel level: mfmc_eval_wheel with steady-state slips and without the
+ * MF-Swift step (evaluate.c, the same steps), its point checks giving the lane's status. */
 MC_LANE void wheel_lane(const mfmc_mc_const *mc, const mfmc_params *p, const mfmc_geometry *g,
                         int improved, int checks, double mirror,
                         const mfmc_mc_wheel_block_in *in, size_t j, mfmc_mf6_block_out *o)
@@ -83,7 +89,7 @@ MC_LANE void wheel_lane(const mfmc_mc_const *mc, const mfmc_params *p, const mfm
     r.model = improved ? MFMC_MODEL_IMPROVED : MFMC_MODEL_LEGACY;
     r.du_dt = w.sl.du_dt;
     r.dv_dt = w.sl.dv_dt * mirror;
-    mfmc_mf6_block_store(&r, mirror, MFMC_OK, j, o);
+    mfmc_mf6_block_store(&r, mirror, mfmc_wheel_input_ok(&wi) ? MFMC_OK : MFMC_EDOMAIN, j, o);
 }
 
 /*

@@ -38,15 +38,42 @@ typedef struct mfmc_setup {
  * MFMC_OK, or the error with the handle's message set. */
 int mfmc_eval_resolve(mfmc_tyre *t, const mfmc_options *opt, mfmc_setup *s);
 
-/* Whether a steady-state input passes the point checks of mfmc_eval_steady (finite,
- * pressure >= 0, |gamma| <= MFMC_GAMMA_MAX); the failing call names the problem. */
-int mfmc_steady_input_ok(const mfmc_steady_input *in);
-
-/* The same for a wheel-state input (mfmc_eval_wheel's point checks). */
-int mfmc_wheel_input_ok(const mfmc_wheel_input *in);
-
 /* |gamma| must stay below 90 degrees: the wheel would lie flat on the road. */
 #define MFMC_GAMMA_MAX 1.5620696805349486 /* 89.5 degrees */
+
+/* Whether every input of a steady-state point is finite (omega only when given). */
+static inline int mfmc_steady_finite(const mfmc_steady_input *in)
+{
+    return isfinite(in->fz) && isfinite(in->kappa) && isfinite(in->alpha) &&
+           isfinite(in->gamma) && isfinite(in->vx) && isfinite(in->phit) &&
+           isfinite(in->pressure) && (!in->has_omega || isfinite(in->omega));
+}
+
+/* Whether every input of a wheel-state point is finite (u, v only when transient). */
+static inline int mfmc_wheel_finite(const mfmc_wheel_input *in)
+{
+    return isfinite(in->h) && isfinite(in->dhdt) && isfinite(in->gamma) &&
+           isfinite(in->vx) && isfinite(in->vy) && isfinite(in->omega) &&
+           isfinite(in->phit) && isfinite(in->pressure) &&
+           (!in->transient || (isfinite(in->u) && isfinite(in->v)));
+}
+
+/* Whether a steady-state input passes the point checks of mfmc_eval_steady (finite,
+ * pressure >= 0, |gamma| <= MFMC_GAMMA_MAX), without their messages: the failing call
+ * names the problem.  Inline: the motorcycle form's batch kernel (mc_batch.c) runs the
+ * checks in its vector loop. */
+static inline int mfmc_steady_input_ok(const mfmc_steady_input *in)
+{
+    return mfmc_steady_finite(in) && !(in->pressure < 0.0) &&
+           !(fabs(in->gamma) > MFMC_GAMMA_MAX);
+}
+
+/* The same for a wheel-state input (mfmc_eval_wheel's point checks). */
+static inline int mfmc_wheel_input_ok(const mfmc_wheel_input *in)
+{
+    return mfmc_wheel_finite(in) && !(in->pressure < 0.0) &&
+           !(fabs(in->gamma) > MFMC_GAMMA_MAX);
+}
 
 /* ---- contact.c: flat-road contact routine ------------------------------------------ */
 
@@ -352,9 +379,10 @@ int mfmc_mc_block_available(int cpu_level);
 /* A block of MFMC_MF6_BLOCK points of a FITTYP 97 tyre (form constants mc, parameters p,
  * geometry g) in the legacy or improved model, checks and mirror as mfmc_mc_thesis_point
  * and mfmc_setup: every lane as mfmc_eval_steady / mfmc_eval_wheel (steady-state slips,
- * no MF-Swift step) after their checks, the same doubles and flags; o->sanitised marks a
- * lane the sanitiser touched (to be evaluated by the scalar call, which says so), o->status
- * is MFMC_OK.  A lane whose point fails the checks gives harmless values, not used. */
+ * no MF-Swift step), the same doubles and flags.  o->status: MFMC_OK, or MFMC_EDOMAIN for
+ * a point that fails the calls' point checks (mfmc_steady_input_ok, mfmc_wheel_input_ok;
+ * its values are harmless and not to be used); o->sanitised marks a lane the sanitiser
+ * touched.  Both are for the scalar call to evaluate, which says why. */
 void mfmc_mc_steady_block(int cpu_level, const mfmc_mc_const *mc, const mfmc_params *p,
                           const mfmc_geometry *g, int improved, int checks, double mirror,
                           const mfmc_mf6_block_in *in, mfmc_mf6_block_out *o);
