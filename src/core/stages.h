@@ -92,37 +92,37 @@ typedef struct mfmc_contact {
 /* Height of the lowest point of the undeformed contour below the wheel centre: h at which
  * rho' = 0.  Legacy: rt + (R0 - rt) cos(gamma) (4.1); improved: -uA sin(gamma) +
  * (R0 - b - vA) cos(gamma) (6.9). */
-MFMC_STAGE_FN double mfmc_contact_free_height(const mfmc_geometry *g, int improved, double gamma,
-                                mfmc_contact *c);
+MFMC_STAGE_FN double mfmc_contact_free_height(const mfmc_geometry *g, int improved,
+                                              double gamma, mfmc_contact *c);
 /* The lowest point A of the contour towards a road plane at camber sin s, cos co: (ua, va)
  * in the contour frame (6.6-6.8; the circle: straight below the crown centre); returns the
  * distance from O to the contour centre along -zc (R0 - b, R0 - rt).  *rc (unless NULL):
  * the cross-section's radius of curvature at A, a^2 b^2 / (a^2 s^2 + b^2 co^2)^(3/2) for
  * the ellipse, rt for the circle.  road_contact.c uses it for the tangent plane of an
  * uneven road and the Jacobian of its iteration. */
-MFMC_STAGE_FN double mfmc_contact_lowest_point(const mfmc_geometry *g, int improved, double s, double co,
-                                 double *ua, double *va, double *rc);
+MFMC_STAGE_FN double mfmc_contact_lowest_point(const mfmc_geometry *g, int improved, double s,
+                                               double co, double *ua, double *va, double *rc);
 /* The contact routine for a wheel-centre height h (4.1-4.2, 6.2-6.9). */
-MFMC_STAGE_FN void mfmc_contact_from_height(const mfmc_geometry *g, int improved, double gamma, double h,
-                              mfmc_contact *c);
+MFMC_STAGE_FN void mfmc_contact_from_height(const mfmc_geometry *g, int improved, double gamma,
+                                            double h, mfmc_contact *c);
 /* The same geometry for a given deflection rho >= 0 (the steady level's inverse). */
-MFMC_STAGE_FN void mfmc_contact_from_deflection(const mfmc_geometry *g, int improved, double gamma,
-                                  double rho, mfmc_contact *c);
+MFMC_STAGE_FN void mfmc_contact_from_deflection(const mfmc_geometry *g, int improved,
+                                                double gamma, double rho, mfmc_contact *c);
 
 /* ---- vertical.c: vertical load --------------------------------------------------------- */
 
 /* Elastic vertical load for deflection rho >= 0: legacy Cz rho (4.3); improved
  * (1 - qc|gamma|)(qfz1 rho/R0 + qfz2 (rho/R0)^2) Fz0 (6.11).  *cz (may be NULL) receives
  * the tangent stiffness dFz/drho. */
-MFMC_STAGE_FN double mfmc_vertical_elastic(const mfmc_geometry *g, int improved, double gamma, double rho,
-                             double *cz);
+MFMC_STAGE_FN double mfmc_vertical_elastic(const mfmc_geometry *g, int improved, double gamma,
+                                           double rho, double *cz);
 /* Inverse of mfmc_vertical_elastic: the deflection that carries fz >= 0. */
-MFMC_STAGE_FN double mfmc_vertical_deflection(const mfmc_geometry *g, int improved, double gamma,
-                                double fz);
+MFMC_STAGE_FN double mfmc_vertical_deflection(const mfmc_geometry *g, int improved,
+                                              double gamma, double fz);
 /* Load with damping Kz drho/dt (4.3, [decision] also improved), faded in over the first
  * millimetre of deflection so that the load is continuous at lift-off, and never < 0. */
-MFMC_STAGE_FN double mfmc_vertical_load(const mfmc_geometry *g, int improved, double gamma, double rho,
-                          double drho_dt, double *cz);
+MFMC_STAGE_FN double mfmc_vertical_load(const mfmc_geometry *g, int improved, double gamma,
+                                        double rho, double drho_dt, double *cz);
 /* MF-Swift factor of (6.10): 1 + qv2 |Omega R0/V0| - (qFcx Fx/Fz0)^2 - (qFcy Fy/Fz0)^2,
  * floored at 0.1 so that the stiffness stays positive.  Inline: the vectorised batch's
  * wheel level (mf6_wheel.c) needs it in its loop. */
@@ -140,8 +140,9 @@ static inline double mfmc_vertical_swift_factor(const mfmc_params *p, double ome
 /* Legacy (4.7-4.9): R0 - rhoFz0 (D atan(B rhod) + F rhod).  Improved (6.13-6.17):
  * Reo - rhoFz0 (D atan(B rhod) + F rhod) cos(gamma), with cos(gamma) as the contact
  * routine formed it (mfmc_contact.cos_gamma). */
-MFMC_STAGE_FN double mfmc_rolling_radius(const mfmc_geometry *g, const mfmc_params *p, int improved,
-                           double cos_gamma, double rho, double reo);
+MFMC_STAGE_FN double mfmc_rolling_radius(const mfmc_geometry *g, const mfmc_params *p,
+                                         int improved, double cos_gamma, double rho,
+                                         double reo);
 
 /* ---- slip.c: slip quantities -------------------------------------------------------------- */
 
@@ -160,9 +161,9 @@ MFMC_STAGE_FN double mfmc_slip_sign(double vx, double vlow);
 MFMC_STAGE_FN void mfmc_slip_steady(double vx, double vy, double omega, double re, double vlow,
                       mfmc_slip *s);
 /* Transient slips (A.23-A.26): kappa', alpha' from the deflections u, v and their rates. */
-MFMC_STAGE_FN void mfmc_slip_transient(double vx, double vy, double omega, double re, double vlow,
-                         double u, double v, double sigma_kappa, double sigma_alpha,
-                         mfmc_slip *s);
+MFMC_STAGE_FN void mfmc_slip_transient(double vx, double vy, double omega, double re,
+                                       double vlow, double u, double v, double sigma_kappa,
+                                       double sigma_alpha, mfmc_slip *s);
 
 /* ---- thesis.c, evaluate.c: the geometry before the Magic Formula ------------------------ */
 
@@ -324,7 +325,8 @@ int mfmc_mf6_legacy_point_v3(const mfmc_mf6_const *c, const mfmc_params *p, int 
 MFMC_STAGE_FN double mfmc_rr_legacy(const mfmc_params *p, double fz, double rl, double *fr);
 /* Improved (6.27-6.28): Mrr = -Fzw R0 lambda_my (qsy1 + qsy5 gamma^2 +
  * qsy6 (Fzw/Fz0) gamma^2), the moment about yt. */
-MFMC_STAGE_FN double mfmc_rr_improved(const mfmc_params *p, double fz, double gamma, double *fr);
+MFMC_STAGE_FN double mfmc_rr_improved(const mfmc_params *p, double fz, double gamma,
+                                      double *fr);
 
 /* ---- mc_point.c: the motorcycle form in the thesis pipeline ------------------------------ */
 
