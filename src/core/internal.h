@@ -14,6 +14,9 @@
  *   rolling_resistance.c rolling resistance: W (A.22) or T (6.25-6.28)
  *   axes.c               W <-> C <-> T transformations (C.18-C.33, 6.20-6.24)
  *   hub.c                measurement-hub equations (C.1-C.17)
+ *   thesis.c             the stages in order before the Magic Formula, at either level
+ *   mc_point.c           the motorcycle form's point after its contact (limits, form,
+ *                        rolling resistance, moments, transfer; shared with mc_batch.c)
  *   evaluate.c           the two public evaluation levels, running the stages in order
  */
 #ifndef MFMC_INTERNAL_H
