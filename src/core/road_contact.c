@@ -149,26 +149,28 @@ static int evaluate_j(const road_problem *pb, double x, double y, road_state *st
     if (!want_j)
         return 1;
     /* the Jacobian only steers the iteration (the solution is where R = 0): its factors
-     * 1 / c are taken once */
+     * 1 / c are taken once, and with e.n = s, zc.n = c (zc = (n - s e) / c):
+     *   e.dn = -nz e.H_j - nz^2 (g.H_j) s,  zc.dn = -nz zc.H_j - nz^2 (g.H_j) c,
+     *   dA = (K ds s/c - vd zc.dn) zc - (K ds + vd ds) e + vd dn,  vd = (vA - d) / c */
     vd = (va - d) / st->c;
     sc = sm * icm;
     {
-        double nz2 = p->nz * p->nz;
+        double nz = p->nz, nz2 = nz * nz;
         for (jj = 0; jj < 2; jj++) {
             double hx = jj == 0 ? p->dzdxx : p->dzdxy, hy = jj == 0 ? p->dzdxy : p->dzdyy;
             double gj = jj == 0 ? p->dzdx : p->dzdy;
-            double gh = p->dzdx * hx + p->dzdy * hy, dn[3], da[3], ds, dzc, k1, k2;
+            double q = nz2 * (p->dzdx * hx + p->dzdy * hy), dn[3], da[3], ds, dzc, k2, al, be;
             int i;
-            dn[0] = -p->nz * hx - nz2 * gh * st->n[0];
-            dn[1] = -p->nz * hy - nz2 * gh * st->n[1];
-            dn[2] = -nz2 * gh * st->n[2];
-            ds = dot3(pb->e, dn);
-            dzc = dot3(st->zc, dn);
+            dn[0] = -nz * hx - q * st->n[0];
+            dn[1] = -nz * hy - q * st->n[1];
+            dn[2] = -q * st->n[2];
+            ds = -nz * (pb->e[0] * hx + pb->e[1] * hy) - q * st->s;
+            dzc = -nz * (st->zc[0] * hx + st->zc[1] * hy) - q * st->c;
             k2 = kk * ds;
-            k1 = k2 * sc;
+            al = k2 * sc - vd * dzc;
+            be = -k2 - vd * ds;
             for (i = 0; i < 3; i++)
-                da[i] = k1 * st->zc[i] - k2 * pb->e[i] +
-                        vd * (dn[i] - ds * pb->e[i] - dzc * st->zc[i]);
+                da[i] = al * st->zc[i] + be * pb->e[i] + vd * dn[i];
             st->j[0][jj] = da[0] - (jj == 0 ? 1.0 : 0.0) + (da[2] - gj) * p->dzdx + dz * hx;
             st->j[1][jj] = da[1] - (jj == 1 ? 1.0 : 0.0) + (da[2] - gj) * p->dzdy + dz * hy;
         }
@@ -203,64 +205,95 @@ static inline double newton_step(double j00, double j01, double j10, double j11,
     return len;
 }
 
+/* The squared length of a 2-vector (the iterations compare residuals by it). */
+static double len2(const double r[2]) { return r[0] * r[0] + r[1] * r[1]; }
+
 /* Newton's method from (x, y) with the analytic Jacobian and step halving: one road
  * evaluation per iteration.  Returns 1 converged, 0 not (then the difference-Jacobian
- * iteration below takes over from the point reached), -1 the wheel lies flat. */
+ * iteration below takes over from the point reached), -1 the wheel lies flat.  The states
+ * of the current point and of the trial point are two buffers whose roles swap when a
+ * step is accepted (no copy per iteration); *st holds the last accepted state on return. */
 static int newton_exact(const road_problem *pb, double x, double y, road_state *st,
                         int *iters)
 {
     double jp[2][2] = {{0.0, 0.0}, {0.0, 0.0}}, lprev = 0.0;
-    int k;
-    if (!evaluate(pb, x, y, st))
+    road_state other, *cur = st, *tr = &other;
+    int k, rc = -2;
+    if (!evaluate(pb, x, y, cur))
         return -1;
-    for (k = 0; k < 12; k++) {
-        road_state tr;
-        double dx = 0.0, dy = 0.0, len, lam = 1.0, nr = norm2(st->r);
+    for (k = 0; k < 12 && rc == -2; k++) {
+        double dx = 0.0, dy = 0.0, len, lam = 1.0, nr2 = len2(cur->r);
         int h, accepted = 0, last;
-        if (nr < ROAD_TOL)
-            return 1;
-        if (!st->has_j) {
+        if (nr2 < ROAD_TOL * ROAD_TOL) {
+            rc = 1;
+            break;
+        }
+        if (!cur->has_j) {
             /* the point of a step predicted to be the last, evaluated without its
              * Jacobian: within the grid cell of the one before the Jacobian changes by
              * ~1e-5 over such a step, so the step it would give is the one the previous
              * Jacobian gives to that order -- below a tenth of ROAD_STEP_DONE the test
              * below would end here too; otherwise the Jacobian after all */
-            double ex, ey, le = newton_step(jp[0][0], jp[0][1], jp[1][0], jp[1][1], st->r,
+            double ex, ey, le = newton_step(jp[0][0], jp[0][1], jp[1][0], jp[1][1], cur->r,
                                             ROAD_STEP_MAX, &ex, &ey);
-            if (st->same_cell && le >= 0.0 && le < 0.1 * ROAD_STEP_DONE)
-                return 1;
-            if (!evaluate(pb, st->x, st->y, st))
-                return -1;
+            if (cur->same_cell && le >= 0.0 && le < 0.1 * ROAD_STEP_DONE) {
+                rc = 1;
+                break;
+            }
+            if (!evaluate(pb, cur->x, cur->y, cur)) {
+                rc = -1;
+                break;
+            }
         }
-        len = newton_step(st->j[0][0], st->j[0][1], st->j[1][0], st->j[1][1], st->r,
+        len = newton_step(cur->j[0][0], cur->j[0][1], cur->j[1][0], cur->j[1][1], cur->r,
                           ROAD_STEP_MAX, &dx, &dy);
-        if (len < 0.0)
-            return 0;
-        if (len < ROAD_STEP_DONE) /* quadratic convergence: P is within ~len of the root */
-            return 1;
+        if (len < 0.0) {
+            rc = 0;
+            break;
+        }
+        if (len < ROAD_STEP_DONE) { /* quadratic convergence: P is within ~len of the root */
+            rc = 1;
+            break;
+        }
         /* the last step when quadratic convergence predicts the next one, len^3 / lprev^2,
          * below 1e-11 m: its point needs no Jacobian (above) -- on a road evaluated
          * through the cache (elsewhere the test above cannot end the iteration) */
         last = lprev > 0.0 && len * len * len < 1e-11 * lprev * lprev &&
                pb->cache->cell_u != 0;
-        memcpy(jp, st->j, sizeof jp);
+        memcpy(jp, cur->j, sizeof jp);
         for (h = 0; h < 6; h++, lam *= 0.5) {
-            if (!evaluate_j(pb, st->x + lam * dx, st->y + lam * dy, &tr, !last || h > 0))
-                return -1;
-            if (norm2(tr.r) < nr) {
+            if (!evaluate_j(pb, cur->x + lam * dx, cur->y + lam * dy, tr, !last || h > 0)) {
+                rc = -1;
+                break;
+            }
+            if (len2(tr->r) < nr2) {
                 accepted = 1;
                 break;
             }
         }
+        if (rc == -1)
+            break;
         (*iters)++;
-        if (!accepted)
-            return nr < 1e3 * ROAD_TOL ? 1 : 0;
-        *st = tr;
+        if (!accepted) {
+            rc = nr2 < 1e6 * ROAD_TOL * ROAD_TOL ? 1 : 0;
+            break;
+        }
+        {
+            road_state *t = cur; /* the trial point becomes the current one */
+            cur = tr;
+            tr = t;
+        }
         lprev = len;
     }
-    if (!st->has_j && !evaluate(pb, st->x, st->y, st))
-        return -1;
-    return norm2(st->r) < ROAD_TOL;
+    if (rc == -2) { /* the iteration limit */
+        if (!cur->has_j && !evaluate(pb, cur->x, cur->y, cur))
+            rc = -1;
+        else
+            rc = len2(cur->r) < ROAD_TOL * ROAD_TOL;
+    }
+    if (cur != st)
+        *st = *cur;
+    return rc;
 }
 
 /* Newton's method from (x, y) with a forward-difference Jacobian, then Broyden's rank-one

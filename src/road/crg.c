@@ -1114,6 +1114,16 @@ int mfmc_road__grid_cached(const mfmc_road_grid *g, double x, double y,
     zv = zv * g->inv_dv + bk;
     zuv = zuv * g->inv_du * g->inv_dv + dbk * g->inv_du;
     zvv = zvv * (g->inv_dv * g->inv_dv);
+    if (sn == 0.0 && cs == 1.0) {
+        /* a line along x: the rotations below are the identity, and these their values bit
+         * for bit (up to the sign of a zero) */
+        *dzdx = zu;
+        *dzdy = zv;
+        hs[0] = zuu;
+        hs[1] = zuv;
+        hs[2] = zvv;
+        return 0;
+    }
     *dzdx = zu * cs - zv * sn;
     *dzdy = zu * sn + zv * cs;
     hs[0] = zuu * cs * cs - 2.0 * zuv * cs * sn + zvv * sn * sn;
