@@ -81,33 +81,22 @@ typedef struct road_state {
     double a[3];       /* A(n) */
     double s, c;       /* camber sine and cosine relative to n */
     double xw[3], zc[3];
-    double j[2][2];    /* dR/d(x, y), analytic (when has_j) */
-    int has_j;         /* j computed (evaluate's want_j) */
+    double kk, vd, sc; /* what the Jacobian takes from the point (jacobian()) */
+    double j[2][2];    /* dR/d(x, y), analytic (jacobian()) */
     int same_cell;     /* the road was evaluated in the grid cell of the evaluation before */
 } road_state;
 
-/* The residual at (x, y) and its Jacobian, filling st; 0 when the spin axis is along the
- * normal.
- *
- * The Jacobian: dR_i/dx_j = dA_i/dx_j - delta_ij + (dA_z/dx_j - g_j) g_i + (A_z - z) H_ij
- * with g, H the road's gradient and Hessian, and dA/dx_j = dA/dn dn/dx_j:
- *   dn/dx_j = nz (-H_xj, -H_yj, 0) - nz^2 (g . H_j) n            (n = (-g, 1) / |.|)
- *   dA = K ds (s/c) zc - K ds e + (vA - d) (dn - ds e - (zc . dn) zc) / c,  ds = e . dn
- * from A = O + (vA - d) zc + uA e, zc = (n - (e.n) e) / c and (6.6-6.7): duA = -K ds,
- * dvA = K (s/c) ds with K = a^2 b^2 / (a^2 s^2 + b^2 c^2)^(3/2) (the ellipse), rt (the
- * circle), 0 (the thin disc). */
-static int evaluate_j(const road_problem *pb, double x, double y, road_state *st,
-                      int want_j)
+/* The residual at (x, y), filling st (without the Jacobian: jacobian() below, for the
+ * points a step is taken from); 0 when the spin axis is along the normal. */
+static int evaluate(const road_problem *pb, double x, double y, road_state *st)
 {
-    double m[3], cr[3], cm, icm, sm, ua, va, d, kk, dz, vd, sc;
+    double m[3], cr[3], cm, icm, sm, ua, va, d, kk;
     const mfmc_road_point *p = &st->p;
     size_t cu = pb->cache->cell_u, cv = pb->cache->cell_v;
-    int jj;
     /* x, y are finite here; successive evaluations mostly stay in one grid cell, whose
      * polynomials the cache keeps */
     (void)mfmc_road_eval_cached(pb->road, x, y, pb->cache, &st->p);
     st->same_cell = cu != 0 && cu == pb->cache->cell_u && cv == pb->cache->cell_v;
-    st->has_j = want_j;
     st->x = x;
     st->y = y;
     st->n[0] = p->nx;
@@ -143,44 +132,53 @@ static int evaluate_j(const road_problem *pb, double x, double y, road_state *st
     st->a[0] = pb->o[0] + (va - d) * st->zc[0] + ua * pb->e[0];
     st->a[1] = pb->o[1] + (va - d) * st->zc[1] + ua * pb->e[1];
     st->a[2] = pb->o[2] + (va - d) * st->zc[2] + ua * pb->e[2];
-    dz = st->a[2] - p->z;
-    st->r[0] = st->a[0] - x + dz * p->dzdx;
-    st->r[1] = st->a[1] - y + dz * p->dzdy;
-    if (!want_j)
-        return 1;
-    /* the Jacobian only steers the iteration (the solution is where R = 0): its factors
-     * 1 / c are taken once, and with e.n = s, zc.n = c (zc = (n - s e) / c):
-     *   e.dn = -nz e.H_j - nz^2 (g.H_j) s,  zc.dn = -nz zc.H_j - nz^2 (g.H_j) c,
-     *   dA = (K ds s/c - vd zc.dn) zc - (K ds + vd ds) e + vd dn,  vd = (vA - d) / c */
-    vd = (va - d) / st->c;
-    sc = sm * icm;
     {
-        double nz = p->nz, nz2 = nz * nz;
-        for (jj = 0; jj < 2; jj++) {
-            double hx = jj == 0 ? p->dzdxx : p->dzdxy, hy = jj == 0 ? p->dzdxy : p->dzdyy;
-            double gj = jj == 0 ? p->dzdx : p->dzdy;
-            double q = nz2 * (p->dzdx * hx + p->dzdy * hy), dn[3], da[3], ds, dzc, k2, al, be;
-            int i;
-            dn[0] = -nz * hx - q * st->n[0];
-            dn[1] = -nz * hy - q * st->n[1];
-            dn[2] = -q * st->n[2];
-            ds = -nz * (pb->e[0] * hx + pb->e[1] * hy) - q * st->s;
-            dzc = -nz * (st->zc[0] * hx + st->zc[1] * hy) - q * st->c;
-            k2 = kk * ds;
-            al = k2 * sc - vd * dzc;
-            be = -k2 - vd * ds;
-            for (i = 0; i < 3; i++)
-                da[i] = al * st->zc[i] + be * pb->e[i] + vd * dn[i];
-            st->j[0][jj] = da[0] - (jj == 0 ? 1.0 : 0.0) + (da[2] - gj) * p->dzdx + dz * hx;
-            st->j[1][jj] = da[1] - (jj == 1 ? 1.0 : 0.0) + (da[2] - gj) * p->dzdy + dz * hy;
-        }
+        double dz = st->a[2] - p->z;
+        st->r[0] = st->a[0] - x + dz * p->dzdx;
+        st->r[1] = st->a[1] - y + dz * p->dzdy;
     }
+    st->kk = kk;
+    st->vd = va - d; /* (over c in jacobian()) */
+    st->sc = sm * icm;
     return 1;
 }
 
-static int evaluate(const road_problem *pb, double x, double y, road_state *st)
+/*
+ * The Jacobian of R at the evaluated point st:
+ *   dR_i/dx_j = dA_i/dx_j - delta_ij + (dA_z/dx_j - g_j) g_i + (A_z - z) H_ij
+ * with g, H the road's gradient and Hessian, and dA/dx_j = dA/dn dn/dx_j:
+ *   dn/dx_j = nz (-H_xj, -H_yj, 0) - nz^2 (g . H_j) n            (n = (-g, 1) / |.|)
+ *   dA = K ds (s/c) zc - K ds e + (vA - d) (dn - ds e - (zc . dn) zc) / c,  ds = e . dn
+ * from A = O + (vA - d) zc + uA e, zc = (n - (e.n) e) / c and (6.6-6.7): duA = -K ds,
+ * dvA = K (s/c) ds with K = a^2 b^2 / (a^2 s^2 + b^2 c^2)^(3/2) (the ellipse), rt (the
+ * circle), 0 (the thin disc).  It only steers the iteration (the solution is where
+ * R = 0): its factors 1 / c are taken once, and with e.n = s, zc.n = c:
+ *   e.dn = -nz e.H_j - nz^2 (g.H_j) s,  zc.dn = -nz zc.H_j - nz^2 (g.H_j) c,
+ *   dA = (K ds s/c - vd zc.dn) zc - (K ds + vd ds) e + vd dn,  vd = (vA - d) / c.
+ */
+static void jacobian(const road_problem *pb, road_state *st)
 {
-    return evaluate_j(pb, x, y, st, 1);
+    const mfmc_road_point *p = &st->p;
+    double nz = p->nz, nz2 = nz * nz, vd = st->vd / st->c, dz = st->a[2] - p->z;
+    int jj;
+    for (jj = 0; jj < 2; jj++) {
+        double hx = jj == 0 ? p->dzdxx : p->dzdxy, hy = jj == 0 ? p->dzdxy : p->dzdyy;
+        double gj = jj == 0 ? p->dzdx : p->dzdy;
+        double q = nz2 * (p->dzdx * hx + p->dzdy * hy), dn[3], da[3], ds, dzc, k2, al, be;
+        int i;
+        dn[0] = -nz * hx - q * st->n[0];
+        dn[1] = -nz * hy - q * st->n[1];
+        dn[2] = -q * st->n[2];
+        ds = -nz * (pb->e[0] * hx + pb->e[1] * hy) - q * st->s;
+        dzc = -nz * (st->zc[0] * hx + st->zc[1] * hy) - q * st->c;
+        k2 = st->kk * ds;
+        al = k2 * st->sc - vd * dzc;
+        be = -k2 - vd * ds;
+        for (i = 0; i < 3; i++)
+            da[i] = al * st->zc[i] + be * pb->e[i] + vd * dn[i];
+        st->j[0][jj] = da[0] - (jj == 0 ? 1.0 : 0.0) + (da[2] - gj) * p->dzdx + dz * hx;
+        st->j[1][jj] = da[1] - (jj == 1 ? 1.0 : 0.0) + (da[2] - gj) * p->dzdy + dz * hy;
+    }
 }
 
 static double norm2(const double r[2]) { return sqrt(r[0] * r[0] + r[1] * r[1]); }
@@ -210,41 +208,41 @@ static double len2(const double r[2]) { return r[0] * r[0] + r[1] * r[1]; }
 
 /* Newton's method from (x, y) with the analytic Jacobian and step halving: one road
  * evaluation per iteration.  Returns 1 converged, 0 not (then the difference-Jacobian
- * iteration below takes over from the point reached), -1 the wheel lies flat.  The states
- * of the current point and of the trial point are two buffers whose roles swap when a
- * step is accepted (no copy per iteration); *st holds the last accepted state on return. */
+ * iteration below takes over from the point reached), -1 the wheel lies flat.
+ *
+ * The Jacobian is formed only at a point a step is taken from.  At a new point in the
+ * grid cell of the one before, the step of the previous Jacobian comes first: within one
+ * cell the Jacobian changes by ~1e-5 (relative) over the last steps, so when that step is
+ * below half ROAD_STEP_DONE the step of the point's own Jacobian is below ROAD_STEP_DONE
+ * too, and the test that ends the iteration there would end it: it ends without that
+ * Jacobian, at the same point.  (Elsewhere -- a new cell, a road without the cache --
+ * the Jacobian is formed first, as at every point.)  The states of the current point and
+ * of the trial point are two buffers whose roles swap when a step is accepted; *st holds
+ * the last accepted state on return. */
 static int newton_exact(const road_problem *pb, double x, double y, road_state *st,
                         int *iters)
 {
-    double jp[2][2] = {{0.0, 0.0}, {0.0, 0.0}}, lprev = 0.0;
+    double jp[2][2] = {{0.0, 0.0}, {0.0, 0.0}};
     road_state other, *cur = st, *tr = &other;
     int k, rc = -2;
     if (!evaluate(pb, x, y, cur))
         return -1;
     for (k = 0; k < 12 && rc == -2; k++) {
         double dx = 0.0, dy = 0.0, len, lam = 1.0, nr2 = len2(cur->r);
-        int h, accepted = 0, last;
+        int h, accepted = 0;
         if (nr2 < ROAD_TOL * ROAD_TOL) {
             rc = 1;
             break;
         }
-        if (!cur->has_j) {
-            /* the point of a step predicted to be the last, evaluated without its
-             * Jacobian: within the grid cell of the one before the Jacobian changes by
-             * ~1e-5 over such a step, so the step it would give is the one the previous
-             * Jacobian gives to that order -- below a tenth of ROAD_STEP_DONE the test
-             * below would end here too; otherwise the Jacobian after all */
+        if (k > 0 && cur->same_cell) {
             double ex, ey, le = newton_step(jp[0][0], jp[0][1], jp[1][0], jp[1][1], cur->r,
                                             ROAD_STEP_MAX, &ex, &ey);
-            if (cur->same_cell && le >= 0.0 && le < 0.1 * ROAD_STEP_DONE) {
+            if (le >= 0.0 && le < 0.5 * ROAD_STEP_DONE) {
                 rc = 1;
                 break;
             }
-            if (!evaluate(pb, cur->x, cur->y, cur)) {
-                rc = -1;
-                break;
-            }
         }
+        jacobian(pb, cur);
         len = newton_step(cur->j[0][0], cur->j[0][1], cur->j[1][0], cur->j[1][1], cur->r,
                           ROAD_STEP_MAX, &dx, &dy);
         if (len < 0.0) {
@@ -255,14 +253,9 @@ static int newton_exact(const road_problem *pb, double x, double y, road_state *
             rc = 1;
             break;
         }
-        /* the last step when quadratic convergence predicts the next one, len^3 / lprev^2,
-         * below 1e-11 m: its point needs no Jacobian (above) -- on a road evaluated
-         * through the cache (elsewhere the test above cannot end the iteration) */
-        last = lprev > 0.0 && len * len * len < 1e-11 * lprev * lprev &&
-               pb->cache->cell_u != 0;
         memcpy(jp, cur->j, sizeof jp);
         for (h = 0; h < 6; h++, lam *= 0.5) {
-            if (!evaluate_j(pb, cur->x + lam * dx, cur->y + lam * dy, tr, !last || h > 0)) {
+            if (!evaluate(pb, cur->x + lam * dx, cur->y + lam * dy, tr)) {
                 rc = -1;
                 break;
             }
@@ -283,14 +276,9 @@ static int newton_exact(const road_problem *pb, double x, double y, road_state *
             cur = tr;
             tr = t;
         }
-        lprev = len;
     }
-    if (rc == -2) { /* the iteration limit */
-        if (!cur->has_j && !evaluate(pb, cur->x, cur->y, cur))
-            rc = -1;
-        else
-            rc = len2(cur->r) < ROAD_TOL * ROAD_TOL;
-    }
+    if (rc == -2) /* the iteration limit */
+        rc = len2(cur->r) < ROAD_TOL * ROAD_TOL;
     if (cur != st)
         *st = *cur;
     return rc;
