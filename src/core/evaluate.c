@@ -490,41 +490,31 @@ void mfmc_wheel_prepare(const mfmc_tyre *t, const mfmc_setup *s, const mfmc_whee
     }
 }
 
-int mfmc_eval_wheel_given(mfmc_tyre *t, const mfmc_options *opt, const mfmc_wheel_input *in,
-                          const mfmc_wheel_state *geo, const mfmc_mc_given *pre,
-                          mfmc_result *out)
+/* The wheel-state point after its checks: setup *sp0, the state *w of mfmc_wheel_prepare
+ * (its contact used in place).  Inlined into both entries, so that mfmc_eval_wheel runs
+ * the code it ran before this was shared. */
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+static inline int wheel_point(mfmc_tyre *t, const mfmc_setup *sp0, const mfmc_wheel_input *in,
+                       mfmc_wheel_state *w, const mfmc_mc_given *pre, mfmc_result *out)
 {
-    mfmc_setup s;
+    const mfmc_setup s = *sp0;
     mfmc_result r;
-    mfmc_wheel_state w;
     mfmc_slip sl;
     double gamma, vy, phit, fz, cz, re, vlow;
     int st;
 
-    if (!t)
-        return MFMC_EINVAL;
-    if (pre && in && out) {
-        s = pre->setup; /* a point the batch has checked (mfmc_wheel_input_ok) */
-    } else {
-        st = begin(t, opt, "mfmc_eval_wheel", in && out, in && finite_wheel(in),
-                   in ? in->pressure : 0.0, in ? in->gamma : 0.0, &s);
-        if (st != MFMC_OK)
-            return st;
-    }
     memset(&r, 0, sizeof r);
-    if (geo)
-        w = *geo;
-    else
-        mfmc_wheel_prepare(t, &s, in, &w);
-    r.flags |= w.flags;
-    gamma = w.gamma;
-    vy = w.vy;
-    phit = w.phit;
-    vlow = w.vlow;
-    fz = w.fz;
-    cz = w.cz;
-    re = w.re;
-    sl = w.sl;
+    r.flags |= w->flags;
+    gamma = w->gamma;
+    vy = w->vy;
+    phit = w->phit;
+    vlow = w->vlow;
+    fz = w->fz;
+    cz = w->cz;
+    re = w->re;
+    sl = w->sl;
     if (in->transient) {
         double sk, sa;
         relaxation_lengths(t, &s, fz, gamma, in->vx, in->pressure, &sk, &sa);
@@ -537,10 +527,43 @@ int mfmc_eval_wheel_given(mfmc_tyre *t, const mfmc_options *opt, const mfmc_whee
             sp.model = MFMC_MODEL_LEGACY; /* W-axis rolling resistance, Rl transfer */
         /* has_omega = 2: the host's spin is a measurement, used even when exactly 0 */
         st = thesis_point(t, &sp, fz, sl.kappa, sl.alpha, gamma, in->vx, phit, in->pressure,
-                          in->omega, 2, &w.c, cz, re, pre, &r);
+                          in->omega, 2, &w->c, cz, re, pre, &r);
         r.model = s.model;
     }
     r.du_dt = sl.du_dt;
     r.dv_dt = sl.dv_dt * s.mirror;
     return finish(&s, st, &r, out);
+}
+
+int mfmc_eval_wheel_given(mfmc_tyre *t, const mfmc_options *opt, const mfmc_wheel_input *in,
+                          const mfmc_wheel_state *geo, const mfmc_mc_given *pre,
+                          mfmc_result *out)
+{
+    mfmc_setup s;
+    mfmc_wheel_state w;
+    int st;
+
+    if (!t)
+        return MFMC_EINVAL;
+    if (pre && in && out) {
+        s = pre->setup; /* a point the batch has checked (mfmc_wheel_input_ok) */
+    } else {
+        st = begin(t, opt, "mfmc_eval_wheel", in && out, in && finite_wheel(in),
+                   in ? in->pressure : 0.0, in ? in->gamma : 0.0, &s);
+        if (st != MFMC_OK)
+            return st;
+    }
+    if (geo)
+        w = *geo;
+    else
+        mfmc_wheel_prepare(t, &s, in, &w);
+    return wheel_point(t, &s, in, &w, pre, out);
+}
+
+int mfmc_eval_wheel_checked(mfmc_tyre *t, const mfmc_setup *s, const mfmc_wheel_input *in,
+                            mfmc_result *out)
+{
+    mfmc_wheel_state w;
+    mfmc_wheel_prepare(t, s, in, &w);
+    return wheel_point(t, s, in, &w, NULL, out);
 }

@@ -871,18 +871,23 @@ int mfmc_eval_wheel_road(mfmc_tyre *t, const mfmc_road *road, const mfmc_options
     mfmc_setup s;
     mfmc_wheel_input wi;
     mfmc_road_contact c;
-    mfmc_result res;
     double el;
     int rc;
 
     if (!t)
         return MFMC_EINVAL;
     rc = check_input(t, road, opt, in, out != NULL, name, &s, &el);
+    if (rc == MFMC_OK && in->pressure < 0.0)
+        rc = mfmc_fail(t, opt, MFMC_EDOMAIN, "%s: pressure %g Pa is negative", name,
+                       in->pressure);
     if (rc == MFMC_OK)
         rc = find_contact(t, road, opt, &s, in, el, name, &c);
     if (rc != MFMC_OK)
         return rc;
-    if (fabs(c.gamma) > MFMC_GAMMA_MAX)
+    if (!(isfinite(c.h) && isfinite(c.dhdt) && isfinite(c.vx) && isfinite(c.vy)))
+        return mfmc_fail(t, opt, MFMC_EDOMAIN, "%s: the wheel state on the contact plane is "
+                         "not finite", name);
+    if (!(fabs(c.gamma) <= MFMC_GAMMA_MAX))
         return mfmc_fail(t, opt, MFMC_EDOMAIN, "%s: the camber relative to the road at the "
                          "contact (%.6g, %.6g) is %g rad, beyond +-89.5 degrees (the wheel "
                          "lies nearly flat on the local road)", name, c.point_p[0],
@@ -899,6 +904,8 @@ int mfmc_eval_wheel_road(mfmc_tyre *t, const mfmc_road *road, const mfmc_options
     wi.transient = in->transient;
     wi.u = in->u;
     wi.v = in->v;
+    /* the flat pipeline of mfmc_eval_wheel on the contact plane, for the setup resolved and
+     * the inputs checked above (not again); out is written only when it succeeds */
     if (c.mu != 1.0) {
         /* the road's friction scales the tyre's (tyre_at_friction) */
         mfmc_tyre tm;
@@ -906,22 +913,21 @@ int mfmc_eval_wheel_road(mfmc_tyre *t, const mfmc_road *road, const mfmc_options
         if (rc != MFMC_OK)
             return mfmc_fail(t, opt, rc, "%s: the road friction %g: %s", name, c.mu,
                              tm.errmsg);
-        rc = mfmc_eval_wheel(&tm, opt, &wi, &res);
+        rc = mfmc_eval_wheel_checked(&tm, &s, &wi, out);
         if (rc != MFMC_OK && rc != MFMC_WARNING) {
             if (!(opt && opt->errbuf))
                 memcpy(t->errmsg, tm.errmsg, sizeof t->errmsg);
             return rc;
         }
     } else {
-        rc = mfmc_eval_wheel(t, opt, &wi, &res);
+        rc = mfmc_eval_wheel_checked(t, &s, &wi, out);
         if (rc != MFMC_OK && rc != MFMC_WARNING)
             return rc;
     }
     if (c.flags & MFMC_ROAD_FLAG_UNCONVERGED)
-        res.flags |= MFMC_FLAG_UNCONVERGED;
+        out->flags |= MFMC_FLAG_UNCONVERGED;
     if (contact_status(c.flags) == MFMC_WARNING)
         rc = MFMC_WARNING;
-    *out = res;
     if (contact)
         *contact = c;
     return rc;

@@ -146,6 +146,11 @@ void mfmc_wheel_geometry(const mfmc_tyre *t, const mfmc_setup *s, const mfmc_whe
  * applies; its pass's flags in w->flags): what mfmc_eval_wheel has before its point. */
 void mfmc_wheel_prepare(const mfmc_tyre *t, const mfmc_setup *s, const mfmc_wheel_input *in,
                         mfmc_wheel_state *w);
+/* mfmc_eval_wheel of a point the caller has checked (finite, pressure >= 0, |gamma| <=
+ * MFMC_GAMMA_MAX) for the setup s of mfmc_eval_resolve: the same result bit for bit without
+ * checking and resolving again (the road routine's call). */
+int mfmc_eval_wheel_checked(mfmc_tyre *t, const mfmc_setup *s, const mfmc_wheel_input *in,
+                            mfmc_result *out);
 
 /* The public calls with the motorcycle form's forces given (pre, from the batch kernel,
  * mc_batch.c, evaluated at the inputs mfmc_mc_steady_inputs / mfmc_mc_wheel_inputs form;
