@@ -38,7 +38,6 @@
 #include <string.h>
 
 #include "mfmc/road.h"
-#include "road_contact.h"
 #include "stages.h"
 #include "vmath.h"
 
@@ -687,6 +686,11 @@ static int restart(const road_problem *pb, const road_state *st, double th, road
     return 1;
 }
 
+static int finite3(const double v[3])
+{
+    return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]);
+}
+
 /* The contact of a checked input (finite, the model resolved): c filled, MFMC_OK or the
  * error of a wheel lying flat.  name is the calling entry, for the message. */
 static int find_contact(mfmc_tyre *t, const mfmc_road *road, const mfmc_options *opt,
@@ -792,32 +796,6 @@ static int find_contact(mfmc_tyre *t, const mfmc_road *road, const mfmc_options 
     return MFMC_OK;
 }
 
-#ifdef MFMC_ROAD_CONTACT_V3
-/* The entry of the x86-64-v3 build of this file (road_contact_v3.c). */
-int mfmc_road_find_contact_v3(mfmc_tyre *t, const mfmc_road *road, const mfmc_options *opt,
-                              const mfmc_setup *s, const mfmc_road_wheel_input *in, double el,
-                              const char *name, mfmc_road_contact *c)
-{
-    return find_contact(t, road, opt, s, in, el, name, c);
-}
-#else /* the baseline build: the entries */
-
-/* find_contact of the x86-64-v3 build where the tyre's processor has it (the same contact
- * bit for bit: rows corev3 1.x), else of this one. */
-static int find_contact_any(mfmc_tyre *t, const mfmc_road *road, const mfmc_options *opt,
-                            const mfmc_setup *s, const mfmc_road_wheel_input *in, double el,
-                            const char *name, mfmc_road_contact *c)
-{
-    if (mfmc_road_contact_v3_available(t->cpu_level))
-        return mfmc_road_find_contact_v3(t, road, opt, s, in, el, name, c);
-    return find_contact(t, road, opt, s, in, el, name, c);
-}
-
-static int finite3(const double v[3])
-{
-    return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]);
-}
-
 /* The checks of both entries; MFMC_OK with the setup and the spin axis's length. */
 static int check_input(mfmc_tyre *t, const mfmc_road *road, const mfmc_options *opt,
                        const mfmc_road_wheel_input *in, int have_out, const char *name,
@@ -854,7 +832,7 @@ int mfmc_road_contact_find(mfmc_tyre *t, const mfmc_road *road, const mfmc_optio
         return MFMC_EINVAL;
     rc = check_input(t, road, opt, in, contact != NULL, name, &s, &el);
     if (rc == MFMC_OK)
-        rc = find_contact_any(t, road, opt, &s, in, el, name, &c);
+        rc = find_contact(t, road, opt, &s, in, el, name, &c);
     if (rc != MFMC_OK)
         return rc;
     *contact = c;
@@ -903,7 +881,7 @@ int mfmc_eval_wheel_road(mfmc_tyre *t, const mfmc_road *road, const mfmc_options
         rc = mfmc_fail(t, opt, MFMC_EDOMAIN, "%s: pressure %g Pa is negative", name,
                        in->pressure);
     if (rc == MFMC_OK)
-        rc = find_contact_any(t, road, opt, &s, in, el, name, &c);
+        rc = find_contact(t, road, opt, &s, in, el, name, &c);
     if (rc != MFMC_OK)
         return rc;
     if (!(isfinite(c.h) && isfinite(c.dhdt) && isfinite(c.vx) && isfinite(c.vy)))
@@ -954,20 +932,3 @@ int mfmc_eval_wheel_road(mfmc_tyre *t, const mfmc_road *road, const mfmc_options
         *contact = c;
     return rc;
 }
-
-int mfmc_road_contact_build(mfmc_tyre *t, const mfmc_road *road, const mfmc_options *opt,
-                            const mfmc_road_wheel_input *in, int v3, mfmc_road_contact *c)
-{
-    static const char name[] = "mfmc_road_contact_build";
-    mfmc_setup s;
-    mfmc_road_contact r;
-    double el;
-    int rc = check_input(t, road, opt, in, c != NULL, name, &s, &el);
-    if (rc == MFMC_OK)
-        rc = (v3 ? mfmc_road_find_contact_v3 : find_contact)(t, road, opt, &s, in, el, name, &r);
-    if (rc != MFMC_OK)
-        return rc;
-    *c = r;
-    return contact_status(r.flags);
-}
-#endif
