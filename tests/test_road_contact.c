@@ -592,6 +592,18 @@ static void test_bad(void **state)
         MFMC_CHECK_STATUS("contact 5.9 bad options",
                           mfmc_eval_wheel_road(t, r, &ob, &in, &c, &res), MFMC_EINVAL);
     }
+    /* 5.10: a negative pressure is refused as by mfmc_eval_wheel (the road entry checks it
+     * itself: the flat pipeline after the contact does not check again), out untouched */
+    bad = in;
+    bad.pressure = -1.0;
+    memset(&res, 0x5a, sizeof res);
+    ref = res;
+    MFMC_CHECK_STATUS("contact 5.10 negative pressure",
+                      mfmc_eval_wheel_road(t, r, &o, &bad, &c, &res), MFMC_EDOMAIN);
+    if (!strstr(err, "pressure -1 Pa is negative"))
+        fail_msg("contact 5.10: '%s'", err);
+    if (memcmp(&res, &ref, sizeof res) != 0)
+        fail_msg("contact 5.10: the output was written");
     mfmc_road_free(&r);
     mfmc_road_free(&mu);
     mfmc_tyre_free(&t);
