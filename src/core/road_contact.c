@@ -210,13 +210,13 @@ static double len2(const double r[2]) { return r[0] * r[0] + r[1] * r[1]; }
  * evaluation per iteration.  Returns 1 converged, 0 not (then the difference-Jacobian
  * iteration below takes over from the point reached), -1 the wheel lies flat.
  *
- * The Jacobian is formed only at a point a step is taken from.  At a new point in the
- * grid cell of the one before, the step of the previous Jacobian comes first: within one
- * cell the Jacobian changes by ~1e-5 (relative) over the last steps, so when that step is
- * below half ROAD_STEP_DONE the step of the point's own Jacobian is below ROAD_STEP_DONE
- * too, and the test that ends the iteration there would end it: it ends without that
- * Jacobian, at the same point.  (Elsewhere -- a new cell, a road without the cache --
- * the Jacobian is formed first, as at every point.)  The states of the current point and
+ * The Jacobian is formed only at a point a step is taken from.  At a new point reached by
+ * a full step in the grid cell of the one before, the step of the previous Jacobian comes
+ * first: within one cell the Jacobian changes by ~1e-5 (relative) over the last steps, so
+ * when that step is below half ROAD_STEP_DONE the step of the point's own Jacobian is below
+ * ROAD_STEP_DONE too, and the test that ends the iteration there would end it: it ends
+ * without that Jacobian, at the same point.  (Elsewhere -- a halved step, a new cell, a
+ * road without the cache -- the Jacobian is formed first, as at every point.)  The states of the current point and
  * of the trial point are two buffers whose roles swap when a step is accepted; *st holds
  * the last accepted state on return. */
 static int newton_exact(const road_problem *pb, double x, double y, road_state *st,
@@ -224,7 +224,7 @@ static int newton_exact(const road_problem *pb, double x, double y, road_state *
 {
     double jp[2][2] = {{0.0, 0.0}, {0.0, 0.0}};
     road_state other, *cur = st, *tr = &other;
-    int k, rc = -2;
+    int k, rc = -2, full = 0;
     if (!evaluate(pb, x, y, cur))
         return -1;
     for (k = 0; k < 12 && rc == -2; k++) {
@@ -234,7 +234,9 @@ static int newton_exact(const road_problem *pb, double x, double y, road_state *
             rc = 1;
             break;
         }
-        if (k > 0 && cur->same_cell) {
+        /* (after a full step only: then the evaluation before this point's was the point
+         * the previous Jacobian belongs to, and same_cell compares with its cell) */
+        if (full && cur->same_cell) {
             double ex, ey, le = newton_step(jp[0][0], jp[0][1], jp[1][0], jp[1][1], cur->r,
                                             ROAD_STEP_MAX, &ex, &ey);
             if (le >= 0.0 && le < 0.5 * ROAD_STEP_DONE) {
@@ -271,6 +273,7 @@ static int newton_exact(const road_problem *pb, double x, double y, road_state *
             rc = nr2 < 1e6 * ROAD_TOL * ROAD_TOL ? 1 : 0;
             break;
         }
+        full = h == 0;
         {
             road_state *t = cur; /* the trial point becomes the current one */
             cur = tr;
