@@ -330,13 +330,49 @@ static void wheel_prepare(const mfmc_tyre *t, const mfmc_setup *s, const mfmc_wh
     }
 }
 
+/* The wheel-state point after its checks: setup *sp0, the state *w of wheel_prepare (its
+ * contact used in place).  Inlined into both entries, so that mfmc_eval_wheel runs the code
+ * it ran before this was shared. */
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+static inline int wheel_point(mfmc_tyre *t, const mfmc_setup *sp0, const mfmc_wheel_input *in,
+                              const mfmc_wheel_state *w, mfmc_result *out)
+{
+    const mfmc_setup s = *sp0;
+    mfmc_result r;
+    mfmc_slip sl;
+    int st;
+
+    memset(&r, 0, sizeof r);
+    r.flags |= w->flags;
+    sl = w->sl;
+    if (in->transient) {
+        double sk, sa;
+        relaxation_lengths(t, &s, w->fz, w->gamma, in->vx, in->pressure, &sk, &sa);
+        mfmc_slip_transient(in->vx, w->vy, in->omega, w->re, w->vlow, in->u,
+                            in->v * s.mirror, sk, sa, &sl);
+    }
+    {
+        mfmc_setup sp = s;
+        if (s.model == MFMC_MODEL_STANDARD)
+            sp.model = MFMC_MODEL_LEGACY; /* W-axis rolling resistance, Rl transfer */
+        /* has_omega = 2: the host's spin is a measurement, used even when exactly 0 (the
+         * batch kernel, mc_batch.c, runs the same steps for the motorcycle form) */
+        st = thesis_point(t, &sp, w->fz, sl.kappa, sl.alpha, w->gamma, in->vx, w->phit,
+                          in->pressure, in->omega, 2, &w->c, w->cz, w->re, &r);
+        r.model = s.model;
+    }
+    r.du_dt = sl.du_dt;
+    r.dv_dt = sl.dv_dt * s.mirror;
+    return finish(&s, st, &r, out);
+}
+
 int mfmc_eval_wheel(mfmc_tyre *t, const mfmc_options *opt, const mfmc_wheel_input *in,
                     mfmc_result *out)
 {
     mfmc_setup s;
-    mfmc_result r;
     mfmc_wheel_state w;
-    mfmc_slip sl;
     int st;
 
     if (!t)
@@ -345,27 +381,14 @@ int mfmc_eval_wheel(mfmc_tyre *t, const mfmc_options *opt, const mfmc_wheel_inpu
                in ? in->pressure : 0.0, in ? in->gamma : 0.0, &s);
     if (st != MFMC_OK)
         return st;
-    memset(&r, 0, sizeof r);
     wheel_prepare(t, &s, in, &w);
-    r.flags |= w.flags;
-    sl = w.sl;
-    if (in->transient) {
-        double sk, sa;
-        relaxation_lengths(t, &s, w.fz, w.gamma, in->vx, in->pressure, &sk, &sa);
-        mfmc_slip_transient(in->vx, w.vy, in->omega, w.re, w.vlow, in->u, in->v * s.mirror,
-                            sk, sa, &sl);
-    }
-    {
-        mfmc_setup sp = s;
-        if (s.model == MFMC_MODEL_STANDARD)
-            sp.model = MFMC_MODEL_LEGACY; /* W-axis rolling resistance, Rl transfer */
-        /* has_omega = 2: the host's spin is a measurement, used even when exactly 0 (the
-         * batch kernel, mc_batch.c, runs the same steps for the motorcycle form) */
-        st = thesis_point(t, &sp, w.fz, sl.kappa, sl.alpha, w.gamma, in->vx, w.phit,
-                          in->pressure, in->omega, 2, &w.c, w.cz, w.re, &r);
-        r.model = s.model;
-    }
-    r.du_dt = sl.du_dt;
-    r.dv_dt = sl.dv_dt * s.mirror;
-    return finish(&s, st, &r, out);
+    return wheel_point(t, &s, in, &w, out);
+}
+
+int mfmc_eval_wheel_checked(mfmc_tyre *t, const mfmc_setup *s, const mfmc_wheel_input *in,
+                            mfmc_result *out)
+{
+    mfmc_wheel_state w;
+    wheel_prepare(t, s, in, &w);
+    return wheel_point(t, s, in, &w, out);
 }

@@ -195,6 +195,11 @@ MFMC_STAGE_FN void mfmc_steady_contact(const mfmc_geometry *g, const mfmc_params
 /* mfmc_wheel_state_of for the tyre and setup s of a call. */
 void mfmc_wheel_geometry(const mfmc_tyre *t, const mfmc_setup *s, const mfmc_wheel_input *in,
                          mfmc_wheel_state *w);
+/* mfmc_eval_wheel of a point the caller has checked (finite, pressure >= 0, |gamma| <=
+ * MFMC_GAMMA_MAX) for the setup s of mfmc_eval_resolve: the same result bit for bit without
+ * checking and resolving again (the road routine's call). */
+int mfmc_eval_wheel_checked(mfmc_tyre *t, const mfmc_setup *s, const mfmc_wheel_input *in,
+                            mfmc_result *out);
 
 /* The members of a thesis-pipeline point known before its Magic Formula: the inputs as
  * given, the contact c, the vertical stiffness cz, the rolling radius re, the spin (the
