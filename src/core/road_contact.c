@@ -81,7 +81,8 @@ typedef struct road_state {
     double a[3];       /* A(n) */
     double s, c;       /* camber sine and cosine relative to n */
     double xw[3], zc[3];
-    double kk, vd, sc; /* what the Jacobian takes from the point (jacobian()) */
+    double kk, vd, sc; /* what the Jacobian takes from the point (jacobian()); kk for the
+                          ellipse still over |m|^3 (evaluate()) */
     double j[2][2];    /* dR/d(x, y), analytic (jacobian()) */
     int same_cell;     /* the road was evaluated in the grid cell of the evaluation before */
 } road_state;
@@ -120,15 +121,12 @@ static int evaluate(const road_problem *pb, double x, double y, road_state *st)
     st->xw[1] = cr[1] * icm;
     st->xw[2] = cr[2] * icm;
     cross3(st->xw, pb->e, st->zc);
-    if (pb->improved) {
-        /* the radius of curvature for the unnormalised (s, c) = |m| (s, c) is the true one
-         * over |m|^3 */
-        double lm = sqrt(1.0 + p->dzdx * p->dzdx + p->dzdy * p->dzdy);
+    /* (the ellipse's from the unnormalised (s, c) = |m| (s, c): kk is then the radius of
+     * curvature over |m|^3, scaled back where it is used, in jacobian()) */
+    if (pb->improved)
         d = mfmc_contact_lowest_point(pb->g, 1, sm, cm, &ua, &va, &kk);
-        kk *= lm * lm * lm;
-    } else {
+    else
         d = mfmc_contact_lowest_point(pb->g, 0, st->s, st->c, &ua, &va, &kk);
-    }
     st->a[0] = pb->o[0] + (va - d) * st->zc[0] + ua * pb->e[0];
     st->a[1] = pb->o[1] + (va - d) * st->zc[1] + ua * pb->e[1];
     st->a[2] = pb->o[2] + (va - d) * st->zc[2] + ua * pb->e[2];
@@ -159,8 +157,14 @@ static int evaluate(const road_problem *pb, double x, double y, road_state *st)
 static void jacobian(const road_problem *pb, road_state *st)
 {
     const mfmc_road_point *p = &st->p;
-    double nz = p->nz, nz2 = nz * nz, vd = st->vd / st->c, dz = st->a[2] - p->z;
+    double nz = p->nz, nz2 = nz * nz, vd = st->vd / st->c, dz = st->a[2] - p->z, kk = st->kk;
     int jj;
+    if (pb->improved) {
+        /* the radius of curvature for the unnormalised (s, c) = |m| (s, c) is the true one
+         * over |m|^3 (evaluate() leaves it so: most evaluated points need no Jacobian) */
+        double lm = sqrt(1.0 + p->dzdx * p->dzdx + p->dzdy * p->dzdy);
+        kk *= lm * lm * lm;
+    }
     for (jj = 0; jj < 2; jj++) {
         double hx = jj == 0 ? p->dzdxx : p->dzdxy, hy = jj == 0 ? p->dzdxy : p->dzdyy;
         double gj = jj == 0 ? p->dzdx : p->dzdy;
@@ -171,7 +175,7 @@ static void jacobian(const road_problem *pb, road_state *st)
         dn[2] = -q * st->n[2];
         ds = -nz * (pb->e[0] * hx + pb->e[1] * hy) - q * st->s;
         dzc = -nz * (st->zc[0] * hx + st->zc[1] * hy) - q * st->c;
-        k2 = st->kk * ds;
+        k2 = kk * ds;
         al = k2 * st->sc - vd * dzc;
         be = -k2 - vd * ds;
         for (i = 0; i < 3; i++)
