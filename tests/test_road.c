@@ -421,21 +421,23 @@ static void test_road_file(void **state)
 }
 
 /* ---- road 7.x: the height bound of mfmc_road_max_height ----------------------------------
- * On every OpenCRG test grid with a straight reference line, smooth and bilinear: at 4000
- * points (x, y, radius) drawn over the grid and beyond it, the bound is finite and not
- * below the height at 40 points of the disc; it is HUGE_VAL for an analytic road, a NULL
- * road and a negative radius. */
+ * On OpenCRG test grids, smooth and bilinear: at 4000 points (x, y, radius) drawn over the
+ * grid and beyond it, the bound is finite at all of them on a straight reference line and
+ * HUGE_VAL at all of them on a curved one (straight 0), and not below the height at 40
+ * points of the disc; it is HUGE_VAL for an analytic road, a NULL road and a negative
+ * radius. */
 typedef struct bound_row {
     const char *id, *file;
     double x0, x1, y0, y1; /* the region drawn from */
+    int straight;          /* a straight reference line: every point bounded */
 } bound_row;
 
 static const bound_row bound_rows[] = {
-    {"road 7.1", "road/rough_krbi.crg", -0.5, 10.5, -1.3, 1.3},
-    {"road 7.2", "road/quad_lrfi.crg", -0.5, 10.5, -2.0, 2.0},
-    {"road 7.3", "road/quad_kdbi.crg", 0.0, 10.0, -1.5, 1.5},
-    {"road 7.4", "road/bank_phi_slope.crg", -1.0, 12.0, -3.0, 3.0},
-    {"road 7.10", "road/bank_slope.crg", -0.5, 10.5, -2.0, 2.0},
+    {"road 7.1", "road/rough_krbi.crg", -0.5, 10.5, -1.3, 1.3, 1},
+    {"road 7.2", "road/quad_lrfi.crg", -0.5, 10.5, -2.0, 2.0, 1},
+    {"road 7.3", "road/quad_kdbi.crg", 0.0, 10.0, -1.5, 1.5, 1},
+    {"road 7.4", "road/bank_phi_slope.crg", -1.0, 12.0, -3.0, 3.0, 0},
+    {"road 7.10", "road/bank_slope.crg", -0.5, 10.5, -2.0, 2.0, 1},
 };
 
 static void test_height_bound(void **state)
@@ -470,8 +472,9 @@ static void test_height_bound(void **state)
                                  f * rad, x, y, zb);
                 }
             }
-            if (w->file[5] != 'b' && nbounded != 4000) /* all but the curved line's */
-                fail_msg("%s: %d of 4000 points bounded", w->id, nbounded);
+            if (nbounded != (w->straight ? 4000 : 0))
+                fail_msg("%s: %d of 4000 points bounded, expected %d", w->id, nbounded,
+                         w->straight ? 4000 : 0);
             mfmc_road_free(&r);
         }
     }
