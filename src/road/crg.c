@@ -968,6 +968,22 @@ static size_t cell(const double *g, size_t n, double x, int uniform, double g0, 
     return j;
 }
 
+/* The cell (ju, jv) of (u, v) on a grid with uniform long sections and the coordinates
+ * tu, tv in [0, 1) inside it, when its 4 x 4 nodes ju-1 .. ju+2, jv-1 .. jv+2 all lie
+ * inside the grid (1; 0 elsewhere): the smooth surface's fast paths. */
+static inline int interior_cell(const mfmc_road_grid *g, double u, double v, size_t *ju,
+                                size_t *jv, double *tu, double *tv)
+{
+    double fu = (u - g->u0) * g->inv_du, fv = (v - g->v[0]) * g->inv_dv;
+    if (!(fu >= 1.0 && fu < (double)(g->nu - 2) && fv >= 1.0 && fv < (double)(g->nv - 2)))
+        return 0;
+    *ju = (size_t)fu;
+    *jv = (size_t)fv;
+    *tu = fu - (double)*ju;
+    *tv = fv - (double)*jv;
+    return 1;
+}
+
 /* The Catmull-Rom form of the smooth weights (hermite_values): sum_k w_k(t) z[k] over the
  * nodes j-1 .. j+2 as sum_i p[i] t^i. */
 static inline void catmull_rom(double z0, double z1, double z2, double z3, double p[4])
@@ -1066,26 +1082,17 @@ int mfmc_road__grid_cached(const mfmc_road_grid *g, double x, double y,
                            mfmc_road_cache *pc, double *z, double *dzdx, double *dzdy,
                            double hs[3])
 {
-    double dx, dy, cs, sn, u, v, fu, fv, tu, tv, p[4], q[4], r[4], zu, zv, zuu, zuv, zvv;
+    double cs, sn, u, v, tu, tv, p[4], q[4], r[4], zu, zv, zuu, zuv, zvv;
     double rz, drz, ddrz, bk, dbk, ddbk, zz, du2;
     const float *zr;
     size_t ju, jv, i;
     if (g->cphi || !g->v_uniform || g->interp != MFMC_ROAD_SMOOTH)
         return -1;
-    dx = x - g->px[0];
-    dy = y - g->py[0];
     cs = g->cphi0;
     sn = g->sphi0;
-    u = g->u0 + dx * cs + dy * sn;
-    v = -dx * sn + dy * cs;
-    fu = (u - g->u0) * g->inv_du;
-    fv = (v - g->v[0]) * g->inv_dv;
-    if (!(fu >= 1.0 && fu < (double)(g->nu - 2) && fv >= 1.0 && fv < (double)(g->nv - 2)))
+    mfmc_road__straight_uv(g, x, y, &u, &v);
+    if (!interior_cell(g, u, v, &ju, &jv, &tu, &tv))
         return -1;
-    ju = (size_t)fu;
-    jv = (size_t)fv;
-    tu = fu - (double)ju;
-    tv = fv - (double)jv;
     zr = g->z + (ju - 1) * g->nv + (jv - 1);
     if (pc->cell_u != ju + 1 || pc->cell_v != jv + 1 || pc->grid != g->digest)
         cache_build(g, ju, jv, zr, pc);
@@ -1142,11 +1149,9 @@ int mfmc_road__grid_eval(const mfmc_road_grid *g, double x, double y, double *z,
 
     /* (x, y) -> (u, v) */
     if (!g->cphi) {
-        double dx = x - g->px[0], dy = y - g->py[0];
         cs = g->cphi0;
         sn = g->sphi0;
-        u = g->u0 + dx * cs + dy * sn;
-        v = -dx * sn + dy * cs;
+        mfmc_road__straight_uv(g, x, y, &u, &v);
     } else {
         size_t i, best = 1;
         double bestd = HUGE_VAL, bt = 0.0;
@@ -1170,10 +1175,10 @@ int mfmc_road__grid_eval(const mfmc_road_grid *g, double x, double y, double *z,
     if (!dzdx && smooth && g->v_uniform) {
         /* the height alone inside the grid (the contact routine's many samples): the same
          * Hermite weights as weights_uniform, without their derivatives */
-        double fu = (u - g->u0) * g->inv_du, fv = (v - g->v[0]) * g->inv_dv;
-        if (fu >= 1.0 && fu < (double)(g->nu - 2) && fv >= 1.0 && fv < (double)(g->nv - 2)) {
-            size_t ju = (size_t)fu, jv = (size_t)fv;
-            double tu = fu - (double)ju, tv = fv - (double)jv, w1[4], w2[4], zh = 0.0;
+        size_t ju, jv;
+        double tu, tv;
+        if (interior_cell(g, u, v, &ju, &jv, &tu, &tv)) {
+            double w1[4], w2[4], zh = 0.0;
             const float *zr = g->z + (ju - 1) * g->nv + (jv - 1);
             hermite_values(tu, w1);
             hermite_values(tv, w2);

@@ -330,8 +330,7 @@ double mfmc_road_max_height(const mfmc_road *road, double x, double y, double ra
     /* the tiles of the cells that u_c +- radius, v_c +- radius reach (the square around the
      * disc), 1e-9 m wider for the rounding of a point's (u, v); outside the grid the border
      * cells, whose heights continue there */
-    uc = g->u0 + (x - g->px[0]) * g->cphi0 + (y - g->py[0]) * g->sphi0;
-    vc = -(x - g->px[0]) * g->sphi0 + (y - g->py[0]) * g->cphi0;
+    mfmc_road__straight_uv(g, x, y, &uc, &vc);
     pad = radius + 1e-9;
     p0 = tile_of((uc - pad - g->u0) * g->inv_du, g->nu);
     p1 = tile_of((uc + pad - g->u0) * g->inv_du, g->nu);

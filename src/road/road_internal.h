@@ -39,6 +39,15 @@ typedef struct mfmc_road_grid {
     double max_curv;    /* mfmc_road_max_curvature of the grid */
 } mfmc_road_grid;
 
+/* (x, y) -> (u, v) on a straight reference line (g->cphi NULL): along and across it. */
+static inline void mfmc_road__straight_uv(const mfmc_road_grid *g, double x, double y,
+                                          double *u, double *v)
+{
+    double dx = x - g->px[0], dy = y - g->py[0];
+    *u = g->u0 + dx * g->cphi0 + dy * g->sphi0;
+    *v = -dx * g->sphi0 + dy * g->cphi0;
+}
+
 struct mfmc_road {
     mfmc_allocator alloc;
     int type;               /* mfmc_road_kind, or MFMC_ROAD_TYPE_CRG */
