@@ -498,8 +498,6 @@ int mfmc_road__read_crg(mfmc_road *r, const char *path, const char *buf, size_t 
     g->v = dp + 7 * nu;
     g->z = (float *)(dp + nd);
     g->tile = g->z + nu * nv;
-    g->ntu = nu / 2;
-    g->ntv = nv / 2;
     g->nu = nu;
     g->nv = nv;
     g->u0 = h.start_u;
@@ -719,8 +717,8 @@ int mfmc_road__read_crg(mfmc_road *r, const char *path, const char *buf, size_t 
     } else {
         double over = interp == MFMC_ROAD_SMOOTH ? 0.28125 : 0.0;
         size_t p, q;
-        for (p = 0; p < g->ntu; p++)
-            for (q = 0; q < g->ntv; q++) {
+        for (p = 0; p < nu / 2; p++)
+            for (q = 0; q < nv / 2; q++) {
                 size_t i0 = 2 * p >= 1 ? 2 * p - 1 : 0, i1 = 2 * p + 3 < nu ? 2 * p + 3 : nu - 1;
                 size_t j0 = 2 * q >= 1 ? 2 * q - 1 : 0, j1 = 2 * q + 3 < nv ? 2 * q + 3 : nv - 1;
                 double hi = -HUGE_VAL, lo = HUGE_VAL, bound;
@@ -738,7 +736,7 @@ int mfmc_road__read_crg(mfmc_road *r, const char *path, const char *buf, size_t 
                 f = (float)bound;
                 if ((double)f < bound)
                     f = nextafterf(f, HUGE_VALF);
-                g->tile[p * g->ntv + q] = f;
+                g->tile[p * (nv / 2) + q] = f;
             }
     }
     /* the curvature bound (mfmc_road_max_curvature): the Hermite interpolant's second

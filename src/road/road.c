@@ -337,7 +337,7 @@ double mfmc_road_max_height(const mfmc_road *road, double x, double y, double ra
     q0 = tile_of((vc - pad - g->v[0]) * g->inv_dv, g->nv);
     q1 = tile_of((vc + pad - g->v[0]) * g->inv_dv, g->nv);
     for (p = p0; p <= p1; p++) {
-        const float *t = g->tile + p * g->ntv;
+        const float *t = g->tile + p * (g->nv / 2);
         for (q = q0; q <= q1; q++)
             hi = (double)t[q] > hi ? (double)t[q] : hi;
     }

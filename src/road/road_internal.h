@@ -28,9 +28,9 @@ typedef struct mfmc_road_grid {
     double *px, *py;    /* nu reference-line points */
     float *tile;        /* mfmc_road_max_height: an upper bound of the height over each
                            tile of 2 x 2 cells (tile (p, q): cells 2p, 2p+1 along u and
-                           2q, 2q+1 along v), ntu * ntv, row p at tile + p ntv; NULL for a
-                           curved reference line or non-uniform long sections */
-    size_t ntu, ntv;    /* nu / 2, nv / 2 */
+                           2q, 2q+1 along v), (nu / 2) x (nv / 2), row p at tile +
+                           p (nv / 2); NULL for a curved reference line or non-uniform long
+                           sections */
     double *cphi, *sphi; /* nu: heading of the segment ending at point i (i >= 1; row 0 =
                             row 1), NULL for a straight line */
     double cphi0, sphi0; /* heading of a straight line */
