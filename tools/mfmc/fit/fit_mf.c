@@ -811,7 +811,9 @@ static long mx_separable(const mfmc_lm_problem *pr, const mfmc_lm_options *lo,
     const char *th_names[MF_STAGE_MAX_KEYS];
     long found = 0;
     memset(&sub, 0, sizeof sub);
-    memset(&sp, 0, sizeof sp);
+    /* n, m and ud per start: the free theta keys and the points of mxsep_init */
+    sp = mfmc_lm_problem_bounded(0, 0, mxsep_resid, NULL, th_lo, th_hi, th_names);
+    sp.held = th_held;
     for (int k = 0; k < 6; k++)
         if (!(sub.in[k] = malloc(((n + step - 1) / step) * sizeof(double))))
             goto oom;
@@ -825,11 +827,6 @@ static long mx_separable(const mfmc_lm_problem *pr, const mfmc_lm_options *lo,
         sub.sw[m] = orig->sw[i];
     }
     sub.n = m;
-    sp.resid = mxsep_resid;
-    sp.names = th_names;
-    sp.held = th_held;
-    sp.lower = th_lo;
-    sp.upper = th_hi;
     /* the starts: 0 the file's theta, 1 and 2 typical values, QSX7 QSX8 QSX9 > 0 or < 0 */
     for (int start = 0; start < 3; start++) {
         double xs[MF_STAGE_MAX_KEYS];
@@ -1080,14 +1077,7 @@ static int run_stage(const struct stage_def *sd, const char *const *keys, const 
     }
     sr->rms_start = rms_of(c.buf, s.meas, n);
     sr->e_start = mfmc_fit_error_e(c.buf, s.meas, n);
-    memset(&pr, 0, sizeof pr);
-    pr.n = nf;
-    pr.m = n;
-    pr.resid = resid;
-    pr.ud = &c;
-    pr.lower = lob;
-    pr.upper = hib;
-    pr.names = names;
+    pr = mfmc_lm_problem_bounded(nf, n, resid, &c, lob, hib, names);
     pr.held = held;
     mfmc_lm_options_default(&lo);
     lo.max_iter = o->max_iter;

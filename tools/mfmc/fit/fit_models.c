@@ -226,24 +226,6 @@ static int check_length_units(mfmc_fit_report *rep, const char *name, const doub
     return 0;
 }
 
-/* The bounded least-squares problem every sub-model fit solves: np parameters named by
- * keys within [lo, hi], m residuals of f(ud, ...). */
-static mfmc_lm_problem bounded_problem(size_t np, size_t m, mfmc_lm_resid_fn f, void *ud,
-                                       const double *lo, const double *hi,
-                                       const char *const *keys)
-{
-    mfmc_lm_problem pr;
-    memset(&pr, 0, sizeof pr);
-    pr.n = np;
-    pr.m = m;
-    pr.resid = f;
-    pr.ud = ud;
-    pr.lower = lo;
-    pr.upper = hi;
-    pr.names = keys;
-    return pr;
-}
-
 /* E (6.1) of a model given by a residual function (r = yf - ym) against ym. */
 static double e_of(mfmc_lm_resid_fn f, void *ud, const double *x, const double *ym, size_t n)
 {
@@ -350,7 +332,7 @@ int mfmc_fit_contour(const double *u, const double *v, size_t n, mfmc_params *p,
     rep->npoints = n;
     rep->e_start = e_of(res_ellipse, &c, x, v, n);
     /* a, b in m; the .tir keys so that --fix can name them */
-    pr = bounded_problem(2, n, res_ellipse, &c, lo, hi, keys);
+    pr = mfmc_lm_problem_bounded(2, n, res_ellipse, &c, lo, hi, keys);
     if ((st = run_lm(rep, &pr, opt, x, cur)) != 0)
         return st;
     rep->e = e_of(res_ellipse, &c, x, v, n);
@@ -365,13 +347,9 @@ int mfmc_fit_contour(const double *u, const double *v, size_t n, mfmc_params *p,
         double xc[2] = {p->CROSS_SECTION_RADIUS > 0.0 ? p->CROSS_SECTION_RADIUS : 0.5 * w,
                         vmax};
         double clo[2] = {umax, 0.0}, chi[2] = {1e3 * umax, 10.0 * vmax};
-        mfmc_lm_problem pc = pr;
+        mfmc_lm_problem pc = mfmc_lm_problem_bounded(2, n, res_circle, &c, clo, chi, cnames);
         if (!(xc[0] > clo[0] && xc[0] < chi[0]))
             xc[0] = 1.5 * umax;
-        pc.resid = res_circle;
-        pc.lower = clo;
-        pc.upper = chi;
-        pc.names = cnames;
         report_init(&alt, "contour circle (4.1)", 2, keys);
         if (run_lm(&alt, &pc, opt, xc, NULL) == 0) {
             rep->alt_what = "circle (4.1)";
@@ -479,7 +457,7 @@ int mfmc_fit_stiffness(const double *rho, const double *gamma, const double *fz,
     }
     rep->npoints = n;
     rep->e_start = e_of(res_stiff, &c, x, fz, n);
-    pr = bounded_problem(3, n, res_stiff, &c, lo, hi, keys);
+    pr = mfmc_lm_problem_bounded(3, n, res_stiff, &c, lo, hi, keys);
     if ((st = run_lm(rep, &pr, opt, x, cur)) != 0)
         return st;
     rep->e = e_of(res_stiff, &c, x, fz, n);
@@ -597,7 +575,7 @@ int mfmc_fit_rolling_radius(const double *fz, const double *gamma, const double 
         x[j] = x[j] < lo[j] ? lo[j] : (x[j] > hi[j] ? hi[j] : x[j]);
     rep->npoints = n;
     rep->e_start = e_of(res_re, &c, x, re, n);
-    pr = bounded_problem(3, n, res_re, &c, lo, hi, keys);
+    pr = mfmc_lm_problem_bounded(3, n, res_re, &c, lo, hi, keys);
     if ((st = run_lm(rep, &pr, opt, x, cur)) != 0)
         goto out;
     rep->e = e_of(res_re, &c, x, re, n);
@@ -707,7 +685,7 @@ int mfmc_fit_rolling_resistance(const double *gamma, const double *fz, const dou
         x[j] = x[j] < lo[j] ? lo[j] : (x[j] > hi[j] ? hi[j] : x[j]);
     rep->npoints = n;
     rep->e_start = e_of(res_rr, &c, x, fx, n);
-    pr = bounded_problem(3, n, res_rr, &c, lo, hi, keys);
+    pr = mfmc_lm_problem_bounded(3, n, res_rr, &c, lo, hi, keys);
     if ((st = run_lm(rep, &pr, opt, x, cur)) != 0)
         return st;
     rep->e = e_of(res_rr, &c, x, fx, n);
@@ -844,7 +822,7 @@ static int fit_lib(const double *alpha, const double *gamma, const double *fz,
         free(c);
         return 1;
     }
-    pr = bounded_problem(np, n, res_lib, c, lo, hi, keys);
+    pr = mfmc_lm_problem_bounded(np, n, res_lib, c, lo, hi, keys);
     st = run_lm(rep, &pr, opt, x, cur);
     if (st == 0) {
         rep->e = e_of(res_lib, c, x, y, n);

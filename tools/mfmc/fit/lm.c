@@ -28,6 +28,22 @@ void mfmc_lm_options_default(mfmc_lm_options *opt)
     opt->progress_after = 1.0;
 }
 
+mfmc_lm_problem mfmc_lm_problem_bounded(size_t n, size_t m, mfmc_lm_resid_fn resid, void *ud,
+                                        const double *lower, const double *upper,
+                                        const char *const *names)
+{
+    mfmc_lm_problem pr;
+    memset(&pr, 0, sizeof pr);
+    pr.n = n;
+    pr.m = m;
+    pr.resid = resid;
+    pr.ud = ud;
+    pr.lower = lower;
+    pr.upper = upper;
+    pr.names = names;
+    return pr;
+}
+
 double mfmc_fit_error_e(const double *yf, const double *ym, size_t n)
 {
     double num = 0.0, den = 0.0;

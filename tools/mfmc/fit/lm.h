@@ -101,6 +101,12 @@ typedef struct mfmc_lm_result {
     char msg[320];               /* what happened, in words (always set) */
 } mfmc_lm_result;
 
+/* The bounded problem of n parameters named by names (or NULL) within [lower, upper] (each
+ * NULL or n values), m residuals of resid(ud, ...): numerical Jacobian, nothing held. */
+mfmc_lm_problem mfmc_lm_problem_bounded(size_t n, size_t m, mfmc_lm_resid_fn resid, void *ud,
+                                        const double *lower, const double *upper,
+                                        const char *const *names);
+
 /* Zero-initialised options mean the defaults. */
 void mfmc_lm_options_default(mfmc_lm_options *opt);
 
