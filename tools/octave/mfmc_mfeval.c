@@ -462,8 +462,9 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[])
             if (x[7 * n + i] != 0.0)
                 in.omega = x + 7 * n;
     }
-    /* uninitialised: the batch writes every element of every row that does not fail, and a
-     * failing row makes the call an error (nothing is returned) */
+    /* its contents need not be zero (under MATLAB it is uninitialised, under Octave
+     * Octave's own zeros, output_matrix): the batch writes every element of every row that
+     * does not fail, and a failing row makes the call an error (nothing is returned) */
     plhs[0] = output_matrix(n, MFMC_RESULT_MFEVAL_COLUMNS);
     y = mxGetPr(plhs[0]);
     memset(&out, 0, sizeof out);
