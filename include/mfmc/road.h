@@ -157,7 +157,7 @@ MFMC_API int mfmc_road_eval(const mfmc_road *road, double x, double y, mfmc_road
  */
 typedef struct mfmc_road_cache {
     unsigned long long grid; /* the digest of the grid the cell belongs to */
-    size_t cell_u, cell_v;   /* the cell's indices + 1; 0: empty */
+    double cell_u, cell_v;   /* the cell's first node indices (>= 1); 0: empty */
     double coef[24];         /* the polynomials */
 } mfmc_road_cache;
 

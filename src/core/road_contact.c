@@ -93,7 +93,7 @@ static int evaluate(const road_problem *pb, double x, double y, road_state *st)
 {
     double m[3], cr[3], cm, icm, sm, ua, va, d, kk;
     const mfmc_road_point *p = &st->p;
-    size_t cu = pb->cache->cell_u, cv = pb->cache->cell_v;
+    double cu = pb->cache->cell_u, cv = pb->cache->cell_v;
     /* x, y are finite here; successive evaluations mostly stay in one grid cell, whose
      * polynomials the cache keeps */
     (void)mfmc_road_eval_cached(pb->road, x, y, pb->cache, &st->p);

@@ -992,9 +992,11 @@ static inline void catmull_rom(double z0, double z1, double z2, double z3, doubl
     p[3] = 0.5 * (z3 - z0) + 1.5 * (z1 - z2);
 }
 
-/* The cache's polynomials (mfmc_road_cache.coef): the height sum c[4 i + j] tu^i tv^j
- * over the cell's coordinates tu, tv in [0, 1), then the reference-line height and the
- * banking as sums of tu^i. */
+/* The cache's polynomials (mfmc_road_cache.coef): the height sum c[4 j + i] tu^i tv^j
+ * over the cell's coordinates tu, tv in [0, 1) -- stored by the power of tv first, so that
+ * the four sums over tv (one per power of tu) are one vector operation per power of tv
+ * (mfmc_road__grid_cached) -- then the reference-line height and the banking as sums of
+ * tu^i. */
 #define CACHE_REFZ 16
 #define CACHE_BANK 20
 
@@ -1011,7 +1013,7 @@ static void cache_build(const mfmc_road_grid *g, size_t ju, size_t jv, const flo
         double p[4];
         catmull_rom(y[0][j], y[1][j], y[2][j], y[3][j], p);
         for (a = 0; a < 4; a++)
-            c[4 * a + j] = p[a];
+            c[4 * j + a] = p[a];
     }
     if (g->refz)
         catmull_rom(g->refz[ju - 1], g->refz[ju], g->refz[ju + 1], g->refz[ju + 2],
@@ -1026,8 +1028,8 @@ static void cache_build(const mfmc_road_grid *g, size_t ju, size_t jv, const flo
         c[CACHE_BANK + 1] = c[CACHE_BANK + 2] = c[CACHE_BANK + 3] = 0.0;
     }
     pc->grid = g->digest;
-    pc->cell_u = ju + 1;
-    pc->cell_v = jv + 1;
+    pc->cell_u = (double)ju;
+    pc->cell_v = (double)jv;
 }
 
 /* The grid's digest (mfmc_road_cache): every height, reference-line height and banking
@@ -1080,23 +1082,36 @@ int mfmc_road__grid_cached(const mfmc_road_grid *g, double x, double y,
                            mfmc_road_cache *pc, double *z, double *dzdx, double *dzdy,
                            double hs[3])
 {
-    double cs, sn, u, v, tu, tv, p[4], q[4], r[4], zu, zv, zuu, zuv, zvv;
-    double rz, drz, ddrz, bk, dbk, ddbk, zz, du2;
-    const float *zr;
-    size_t ju, jv, i;
+    double cs, sn, u, v, fu, fv, tu, tv, tv2, zu, zv, zuu, zuv, zvv, zz, du2;
+    double p[4], q[4], r[4], rz, drz, ddrz, bk, dbk, ddbk;
+    const double *c = pc->coef;
+    size_t i;
     if (g->cphi || !g->v_uniform || g->interp != MFMC_ROAD_SMOOTH)
         return -1;
+    mfmc_road__straight_uv(g, x, y, &u, &v);
+    fu = (u - g->u0) * g->inv_du;
+    fv = (v - g->v[0]) * g->inv_dv;
+    /* the cell held: fu - ju in [0, 1) is floor(fu) = ju (the difference is exact), and
+     * the same tu as interior_cell's (a held cell is an interior one) */
+    tu = fu - pc->cell_u;
+    tv = fv - pc->cell_v;
+    if (!(pc->grid == g->digest && pc->cell_u > 0.0 && tu >= 0.0 && tu < 1.0 && tv >= 0.0 &&
+          tv < 1.0)) {
+        size_t ju, jv;
+        if (!interior_cell(g, u, v, &ju, &jv, &tu, &tv))
+            return -1;
+        cache_build(g, ju, jv, g->z + (ju - 1) * g->nv + (jv - 1), pc);
+    }
     cs = g->cphi0;
     sn = g->sphi0;
-    mfmc_road__straight_uv(g, x, y, &u, &v);
-    if (!interior_cell(g, u, v, &ju, &jv, &tu, &tv))
-        return -1;
-    zr = g->z + (ju - 1) * g->nv + (jv - 1);
-    if (pc->cell_u != ju + 1 || pc->cell_v != jv + 1 || pc->grid != g->digest)
-        cache_build(g, ju, jv, zr, pc);
-    /* along v for each power of tu, then along u */
-    for (i = 0; i < 4; i++)
-        cubic3(pc->coef + 4 * i, tv, &p[i], &q[i], &r[i]);
+    /* along v for each power of tu (p, q, r: the value, first and second derivative;
+     * Estrin's scheme, tv^2 beside the linear parts), then along u */
+    tv2 = tv * tv;
+    for (i = 0; i < 4; i++) {
+        p[i] = (c[i] + tv * c[4 + i]) + tv2 * (c[8 + i] + tv * c[12 + i]);
+        q[i] = (c[4 + i] + 2.0 * tv * c[8 + i]) + 3.0 * tv2 * c[12 + i];
+        r[i] = 2.0 * c[8 + i] + 6.0 * tv * c[12 + i];
+    }
     cubic3(p, tu, &zz, &zu, &zuu);
     {
         double tu2 = tu * tu;
@@ -1105,8 +1120,8 @@ int mfmc_road__grid_cached(const mfmc_road_grid *g, double x, double y,
         zvv = (r[0] + tu * r[1]) + tu2 * (r[2] + tu * r[3]);
     }
     if (g->refz || g->bank) {
-        cubic3(pc->coef + CACHE_REFZ, tu, &rz, &drz, &ddrz);
-        cubic3(pc->coef + CACHE_BANK, tu, &bk, &dbk, &ddbk);
+        cubic3(c + CACHE_REFZ, tu, &rz, &drz, &ddrz);
+        cubic3(c + CACHE_BANK, tu, &bk, &dbk, &ddbk);
     } else { /* (what the polynomials 0 and bank_const give) */
         rz = drz = ddrz = dbk = ddbk = 0.0;
         bk = g->bank_const;
