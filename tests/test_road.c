@@ -614,6 +614,21 @@ static void test_eval_cached(void **state)
             assert_int_equal(mfmc_road_eval_cached(r, x, y, &cache, &a), MFMC_OK);
             assert_int_equal(mfmc_road_eval(r, x, y, &b), MFMC_OK);
             cache_compare(w, &a, &b, x, y);
+            {
+                /* the same rows for mfmc_road_height_cached 3 cm around the point (in the
+                 * held cell or not, as the contact routine's samples): mfmc_road_height's
+                 * height to the row's tolerance (bit for bit where the cache does not
+                 * apply), the cache only read */
+                mfmc_road_cache before = cache;
+                double xs = x + 0.03 * cos(6.0 * f1), ys = y + 0.03 * sin(6.0 * f1), zc, ze;
+                assert_int_equal(mfmc_road_height_cached(r, xs, ys, &cache, &zc), MFMC_OK);
+                assert_int_equal(mfmc_road_height(r, xs, ys, &ze), MFMC_OK);
+                if (w->exact ? memcmp(&zc, &ze, sizeof zc) != 0 : !(fabs(zc - ze) <= w->tol_z))
+                    fail_msg("%s height_cached at (%.9g, %.9g): %.17g, mfmc_road_height %.17g",
+                             w->id, xs, ys, zc, ze);
+                if (memcmp(&before, &cache, sizeof cache) != 0)
+                    fail_msg("%s: mfmc_road_height_cached changed the cache", w->id);
+            }
         }
         mfmc_road_free(&r);
     }
@@ -642,6 +657,17 @@ static void test_eval_cached(void **state)
         assert_int_equal(mfmc_road_eval_cached(r, 1.0, 0.0, &cache, NULL), MFMC_EINVAL);
         assert_int_equal(mfmc_road_eval_cached(r, NAN, 0.0, &cache, &a), MFMC_EDOMAIN);
         assert_int_equal(mfmc_road_eval_cached(r, 1.0, INFINITY, &cache, &a), MFMC_EDOMAIN);
+        {
+            /* road 8.10: the same for mfmc_road_height_cached */
+            double z = 7.0;
+            assert_int_equal(mfmc_road_height_cached(r, 1.0, 0.0, NULL, &z), MFMC_EINVAL);
+            assert_int_equal(mfmc_road_height_cached(NULL, 1.0, 0.0, &cache, &z), MFMC_EINVAL);
+            assert_int_equal(mfmc_road_height_cached(r, 1.0, 0.0, &cache, NULL), MFMC_EINVAL);
+            assert_int_equal(mfmc_road_height_cached(r, NAN, 0.0, &cache, &z), MFMC_EDOMAIN);
+            assert_int_equal(mfmc_road_height_cached(r, 1.0, -INFINITY, &cache, &z),
+                             MFMC_EDOMAIN);
+            assert_true(z == 7.0); /* (nothing written on an error) */
+        }
         mfmc_road_free(&r);
     }
 }

@@ -177,6 +177,13 @@ MFMC_API int mfmc_road_eval_cached(const mfmc_road *road, double x, double y,
  * MFMC_EDOMAIN as mfmc_road_eval; Outside the data the border height continues. */
 MFMC_API int mfmc_road_height(const mfmc_road *road, double x, double y, double *z);
 
+/* The height alone through a cache that is only read (the contact routine's samples near
+ * the cell its iteration ended in): inside the cell the cache holds, from its polynomials
+ * (mfmc_road_eval_cached's height, to rounding that of mfmc_road_height), elsewhere
+ * mfmc_road_height's, bit for bit.  Same returns; cache NULL: MFMC_EINVAL. */
+MFMC_API int mfmc_road_height_cached(const mfmc_road *road, double x, double y,
+                                     const mfmc_road_cache *cache, double *z);
+
 /* An upper bound on the road's upward curvature, the largest eigenvalue of the height's
  * Hessian anywhere [1/m]: 0 for a plane or a crown (convex), H (2 pi / L)^2 for a sine,
  * 6 H / L^2 for a step or cleat edge, the grade over the transition for a ramp; for a

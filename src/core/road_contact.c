@@ -471,7 +471,7 @@ static int deeper_angle(const road_problem *pb, const road_state *st, double rho
         if (k >= 2 &&
             (mfmc_road_max_height(pb->road, q[0], q[1], 0.0) - q[2]) * st->n[2] - ep <= need)
             continue;
-        (void)mfmc_road_height(pb->road, q[0], q[1], &zq);
+        (void)mfmc_road_height_cached(pb->road, q[0], q[1], pb->cache, &zq);
         est = (zq - q[2]) * st->n[2]; /* exact on the contact plane itself */
         if (est - ep > need && est > best) {
             best = est;

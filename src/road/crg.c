@@ -982,6 +982,39 @@ static inline int interior_cell(const mfmc_road_grid *g, double u, double v, siz
     return 1;
 }
 
+/* The smooth surface's height alone inside the grid (interior_cell; the contact routine's
+ * samples): the Hermite weights of hermite_values without their derivatives, the 4 x 4
+ * nodes, the reference line's height and the banking.  1 with *z, 0 outside the interior
+ * cells. */
+static inline int interior_height(const mfmc_road_grid *g, double u, double v, double *z)
+{
+    size_t ju, jv, a;
+    double tu, tv, w1[4], w2[4], zh = 0.0;
+    const float *zr;
+    if (!interior_cell(g, u, v, &ju, &jv, &tu, &tv))
+        return 0;
+    zr = g->z + (ju - 1) * g->nv + (jv - 1);
+    hermite_values(tu, w1);
+    hermite_values(tv, w2);
+    for (a = 0; a < 4; a++, zr += g->nv)
+        zh += w1[a] * (w2[0] * (double)zr[0] + w2[1] * (double)zr[1] +
+                       w2[2] * (double)zr[2] + w2[3] * (double)zr[3]);
+    if (g->refz || g->bank) {
+        double bk = g->bank_const;
+        if (g->bank)
+            bk = w1[0] * g->bank[ju - 1] + w1[1] * g->bank[ju] + w1[2] * g->bank[ju + 1] +
+                 w1[3] * g->bank[ju + 2];
+        if (g->refz)
+            zh += w1[0] * g->refz[ju - 1] + w1[1] * g->refz[ju] + w1[2] * g->refz[ju + 1] +
+                  w1[3] * g->refz[ju + 2];
+        zh += bk * v;
+    } else {
+        zh += g->bank_const * v;
+    }
+    *z = zh;
+    return 1;
+}
+
 /* The Catmull-Rom form of the smooth weights (hermite_values): sum_k w_k(t) z[k] over the
  * nodes j-1 .. j+2 as sum_i p[i] t^i. */
 static inline void catmull_rom(double z0, double z1, double z2, double z3, double p[4])
@@ -1152,6 +1185,35 @@ int mfmc_road__grid_cached(const mfmc_road_grid *g, double x, double y,
     return 0;
 }
 
+int mfmc_road__grid_height_cached(const mfmc_road_grid *g, double x, double y,
+                                  const mfmc_road_cache *pc, double *z)
+{
+    double u, v, fu, fv, tu, tv;
+    if (g->cphi || !g->v_uniform || g->interp != MFMC_ROAD_SMOOTH)
+        return -1;
+    mfmc_road__straight_uv(g, x, y, &u, &v);
+    fu = (u - g->u0) * g->inv_du;
+    fv = (v - g->v[0]) * g->inv_dv;
+    tu = fu - pc->cell_u; /* (as in mfmc_road__grid_cached) */
+    tv = fv - pc->cell_v;
+    if (pc->grid == g->digest && pc->cell_u > 0.0 && tu >= 0.0 && tu < 1.0 && tv >= 0.0 &&
+        tv < 1.0) {
+        const double *c = pc->coef;
+        double tv2 = tv * tv, tu2 = tu * tu, p[4], rz = 0.0, bk = g->bank_const;
+        size_t i;
+        for (i = 0; i < 4; i++)
+            p[i] = (c[i] + tv * c[4 + i]) + tv2 * (c[8 + i] + tv * c[12 + i]);
+        if (g->refz || g->bank) {
+            const double *r = c + CACHE_REFZ, *b = c + CACHE_BANK;
+            rz = (r[0] + tu * r[1]) + tu2 * (r[2] + tu * r[3]);
+            bk = (b[0] + tu * b[1]) + tu2 * (b[2] + tu * b[3]);
+        }
+        *z = (p[0] + tu * p[1]) + tu2 * (p[2] + tu * p[3]) + rz + bk * v;
+        return 0;
+    }
+    return interior_height(g, u, v, z) ? 0 : -1;
+}
+
 int mfmc_road__grid_eval(const mfmc_road_grid *g, double x, double y, double *z,
                          double *dzdx, double *dzdy, double hs[3])
 {
@@ -1185,35 +1247,8 @@ int mfmc_road__grid_eval(const mfmc_road_grid *g, double x, double y, double *z,
         u = g->u[best - 1] + bt;
         v = -(x - g->px[best - 1]) * sn + (y - g->py[best - 1]) * cs;
     }
-    if (!dzdx && smooth && g->v_uniform) {
-        /* the height alone inside the grid (the contact routine's many samples): the same
-         * Hermite weights as weights_uniform, without their derivatives */
-        size_t ju, jv;
-        double tu, tv;
-        if (interior_cell(g, u, v, &ju, &jv, &tu, &tv)) {
-            double w1[4], w2[4], zh = 0.0;
-            const float *zr = g->z + (ju - 1) * g->nv + (jv - 1);
-            hermite_values(tu, w1);
-            hermite_values(tv, w2);
-            for (a = 0; a < 4; a++, zr += g->nv)
-                zh += w1[a] * (w2[0] * (double)zr[0] + w2[1] * (double)zr[1] +
-                               w2[2] * (double)zr[2] + w2[3] * (double)zr[3]);
-            if (g->refz || g->bank) {
-                double bk = g->bank_const;
-                if (g->bank)
-                    bk = w1[0] * g->bank[ju - 1] + w1[1] * g->bank[ju] +
-                         w1[2] * g->bank[ju + 1] + w1[3] * g->bank[ju + 2];
-                if (g->refz)
-                    zh += w1[0] * g->refz[ju - 1] + w1[1] * g->refz[ju] +
-                          w1[2] * g->refz[ju + 1] + w1[3] * g->refz[ju + 2];
-                zh += bk * v;
-            } else {
-                zh += g->bank_const * v;
-            }
-            *z = zh;
-            return 0;
-        }
-    }
+    if (!dzdx && smooth && g->v_uniform && interior_height(g, u, v, z))
+        return 0;
     uc = u < g->u[0] ? g->u[0] : (u > g->u[g->nu - 1] ? g->u[g->nu - 1] : u);
     vc = v < g->v[0] ? g->v[0] : (v > g->v[g->nv - 1] ? g->v[g->nv - 1] : v);
     if (uc != u || vc != v)

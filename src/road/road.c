@@ -284,6 +284,17 @@ int mfmc_road_height(const mfmc_road *road, double x, double y, double *z)
     return MFMC_OK;
 }
 
+int mfmc_road_height_cached(const mfmc_road *road, double x, double y,
+                            const mfmc_road_cache *cache, double *z)
+{
+    if (!cache)
+        return MFMC_EINVAL;
+    if (road && z && road->type == MFMC_ROAD_TYPE_CRG && isfinite(x) && isfinite(y) &&
+        mfmc_road__grid_height_cached(&road->g, x, y, cache, z) == 0)
+        return MFMC_OK;
+    return mfmc_road_height(road, x, y, z);
+}
+
 double mfmc_road_max_curvature(const mfmc_road *road)
 {
     const mfmc_road_analytic *a;
@@ -311,15 +322,19 @@ double mfmc_road_max_curvature(const mfmc_road *road)
  * floor(f), clamped to the n - 1 cells, halved. */
 static size_t tile_of(double f, size_t n)
 {
-    /* (truncation is floor for f > 0, and no libm call) */
-    size_t k = !(f > 0.0) ? 0 : (f >= (double)(n - 2) ? n - 2 : (size_t)f);
-    return k / 2;
+    /* (truncation is floor for f > 0, and no libm call; through a signed long, which
+     * converts in one instruction where size_t does not: a grid has far fewer than 2^62
+     * nodes) */
+    long last = (long)n - 2;
+    long k = !(f > 0.0) ? 0 : (f >= (double)last ? last : (long)f);
+    return (size_t)k / 2;
 }
 
 double mfmc_road_max_height(const mfmc_road *road, double x, double y, double radius)
 {
     const mfmc_road_grid *g;
-    double uc, vc, pad, hi = -HUGE_VAL;
+    double uc, vc, pad;
+    float hi = -HUGE_VALF;
     size_t p0, p1, q0, q1, p, q;
     if (!road || road->type != MFMC_ROAD_TYPE_CRG || !(radius >= 0.0) || !isfinite(x) ||
         !isfinite(y) || !isfinite(radius))
@@ -338,10 +353,10 @@ double mfmc_road_max_height(const mfmc_road *road, double x, double y, double ra
     q1 = tile_of((vc + pad - g->v[0]) * g->inv_dv, g->nv);
     for (p = p0; p <= p1; p++) {
         const float *t = g->tile + p * (g->nv / 2);
-        for (q = q0; q <= q1; q++)
-            hi = (double)t[q] > hi ? (double)t[q] : hi;
+        for (q = q0; q <= q1; q++) /* (the largest float is the largest as a double) */
+            hi = t[q] > hi ? t[q] : hi;
     }
-    return hi;
+    return (double)hi;
 }
 
 /* ---- the mfmc road file ----------------------------------------------------------------- */

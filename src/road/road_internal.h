@@ -80,6 +80,12 @@ int mfmc_road__grid_cached(const mfmc_road_grid *g, double x, double y,
                            mfmc_road_cache *cache, double *z, double *dzdx, double *dzdy,
                            double h[3]);
 
+/* The grid part of mfmc_road_height_cached: 0 with z from the cell the cache holds or, in
+ * the other interior cells of a smooth grid, as mfmc_road_height; -1 elsewhere (the cache
+ * is only read). */
+int mfmc_road__grid_height_cached(const mfmc_road_grid *g, double x, double y,
+                                  const mfmc_road_cache *cache, double *z);
+
 /* Free the grid arrays of r. */
 void mfmc_road__grid_free(mfmc_road *r);
 
