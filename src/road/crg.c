@@ -973,12 +973,16 @@ static inline int interior_cell(const mfmc_road_grid *g, double u, double v, siz
                                 size_t *jv, double *tu, double *tv)
 {
     double fu = (u - g->u0) * g->inv_du, fv = (v - g->v[0]) * g->inv_dv;
-    if (!(fu >= 1.0 && fu < (double)(g->nu - 2) && fv >= 1.0 && fv < (double)(g->nv - 2)))
+    long iu, iv; /* (signed: one instruction each way, where size_t takes several) */
+    if (!(fu >= 1.0 && fu < (double)((long)g->nu - 2) && fv >= 1.0 &&
+          fv < (double)((long)g->nv - 2)))
         return 0;
-    *ju = (size_t)fu;
-    *jv = (size_t)fv;
-    *tu = fu - (double)*ju;
-    *tv = fv - (double)*jv;
+    iu = (long)fu;
+    iv = (long)fv;
+    *tu = fu - (double)iu;
+    *tv = fv - (double)iv;
+    *ju = (size_t)iu;
+    *jv = (size_t)iv;
     return 1;
 }
 
@@ -1038,16 +1042,21 @@ static inline void catmull_rom(double z0, double z1, double z2, double z3, doubl
 static void cache_build(const mfmc_road_grid *g, size_t ju, size_t jv, const float *zr,
                         mfmc_road_cache *pc)
 {
-    double y[4][4], *c = pc->coef;
-    size_t a, j;
+    /* along v (column b of row a: z[b][a]), the four rows at once -- y[j][a], the power
+     * tv^j of row a -- then along u for each power of tv */
+    double z[4][4], y[4][4], *c = pc->coef;
+    size_t a, b, j;
     for (a = 0; a < 4; a++, zr += g->nv)
-        catmull_rom((double)zr[0], (double)zr[1], (double)zr[2], (double)zr[3], y[a]);
-    for (j = 0; j < 4; j++) {
-        double p[4];
-        catmull_rom(y[0][j], y[1][j], y[2][j], y[3][j], p);
-        for (a = 0; a < 4; a++)
-            c[4 * j + a] = p[a];
+        for (b = 0; b < 4; b++)
+            z[b][a] = (double)zr[b];
+    for (a = 0; a < 4; a++) {
+        y[0][a] = z[1][a];
+        y[1][a] = 0.5 * (z[2][a] - z[0][a]);
+        y[2][a] = z[0][a] - 2.5 * z[1][a] + 2.0 * z[2][a] - 0.5 * z[3][a];
+        y[3][a] = 0.5 * (z[3][a] - z[0][a]) + 1.5 * (z[1][a] - z[2][a]);
     }
+    for (j = 0; j < 4; j++) /* (catmull_rom's formulas, the same roundings) */
+        catmull_rom(y[j][0], y[j][1], y[j][2], y[j][3], c + 4 * j);
     if (g->refz)
         catmull_rom(g->refz[ju - 1], g->refz[ju], g->refz[ju + 1], g->refz[ju + 2],
                     c + CACHE_REFZ);
