@@ -210,6 +210,48 @@ static inline double newton_step(double j00, double j01, double j10, double j11,
 /* The squared length of a 2-vector (the iterations compare residuals by it). */
 static double len2(const double r[2]) { return r[0] * r[0] + r[1] * r[1]; }
 
+/*
+ * The second-order (Chebyshev) correction of the Newton step d = -J^-1 R at a point reached
+ * by the full step p from the previous point (residual rp, Jacobian jp):
+ *     d' = d - J^-1 R''[d, d] / 2,
+ * with R''[p, .] = J - jp to first order and d nearly parallel to p (the steps follow the
+ * contour's curvature about the spin axis, the iteration's main nonlinearity), so that
+ * R''[d, d] = l (J - jp) d, l = d.p / p.p.  The error a Newton step leaves is that term;
+ * without it the step after the second is about 1e-8 m on the benchmark's roads, and the
+ * iteration needs a fourth evaluation to reach the 1e-9 m that ends it.
+ * Taken only where the two Jacobians describe R between the points: R - rp agrees with
+ * the trapezoid (J + jp) p / 2 to a quarter of |R| (its error is third order in p on a
+ * surface with continuous curvature; where the step crossed a kink of a bilinear grid or a
+ * grid line of a smooth one, at which the curvature jumps, it does not), and only a
+ * correction below half the step.  The step stays subject to the halving test, and the
+ * test that ends the iteration is the plain Newton step's, so the contact it ends at is
+ * the same to the iteration's 1e-9 m (src/road/README.md, "Speed").
+ */
+static void second_order_step(double j[2][2], double jp[2][2], const double r[2],
+                              const double rp[2], double px, double py, double *dx,
+                              double *dy)
+{
+    double pp = px * px + py * py, l, t0, t1, e0, e1, det, cx, cy;
+    if (!(pp > 0.0))
+        return;
+    e0 = r[0] - rp[0] - 0.5 * ((j[0][0] + jp[0][0]) * px + (j[0][1] + jp[0][1]) * py);
+    e1 = r[1] - rp[1] - 0.5 * ((j[1][0] + jp[1][0]) * px + (j[1][1] + jp[1][1]) * py);
+    if (!(e0 * e0 + e1 * e1 <= 0.0625 * (r[0] * r[0] + r[1] * r[1])))
+        return;
+    l = 0.5 * (*dx * px + *dy * py) / pp;
+    t0 = (j[0][0] - jp[0][0]) * *dx + (j[0][1] - jp[0][1]) * *dy;
+    t1 = (j[1][0] - jp[1][0]) * *dx + (j[1][1] - jp[1][1]) * *dy;
+    det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
+    if (!(fabs(det) > 1e-14))
+        return;
+    cx = l * (j[1][1] * t0 - j[0][1] * t1) / det;
+    cy = l * (-j[1][0] * t0 + j[0][0] * t1) / det;
+    if (cx * cx + cy * cy < 0.25 * (*dx * *dx + *dy * *dy)) {
+        *dx -= cx;
+        *dy -= cy;
+    }
+}
+
 /* Newton's method from (x, y) with the analytic Jacobian and step halving: one road
  * evaluation per iteration.  Returns 1 converged, 0 not (then the difference-Jacobian
  * iteration below takes over from the point reached), -1 the wheel lies flat.
@@ -226,7 +268,7 @@ static double len2(const double r[2]) { return r[0] * r[0] + r[1] * r[1]; }
 static int newton_exact(const road_problem *pb, double x, double y, road_state *st,
                         int *iters)
 {
-    double jp[2][2] = {{0.0, 0.0}, {0.0, 0.0}};
+    double jp[2][2] = {{0.0, 0.0}, {0.0, 0.0}}, dpx = 0.0, dpy = 0.0;
     road_state other, *cur = st, *tr = &other;
     int k, rc = -2, full = 0;
     if (!evaluate(pb, x, y, cur))
@@ -259,6 +301,8 @@ static int newton_exact(const road_problem *pb, double x, double y, road_state *
             rc = 1;
             break;
         }
+        if (full) /* (tr: the point before, whose Jacobian is jp) */
+            second_order_step(cur->j, jp, cur->r, tr->r, dpx, dpy, &dx, &dy);
         memcpy(jp, cur->j, sizeof jp);
         for (h = 0; h < 6; h++, lam *= 0.5) {
             if (!evaluate(pb, cur->x + lam * dx, cur->y + lam * dy, tr)) {
@@ -278,6 +322,8 @@ static int newton_exact(const road_problem *pb, double x, double y, road_state *
             break;
         }
         full = h == 0;
+        dpx = dx; /* (the step taken, when full) */
+        dpy = dy;
         {
             road_state *t = cur; /* the trial point becomes the current one */
             cur = tr;
