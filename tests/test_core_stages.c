@@ -62,7 +62,7 @@ static void test_contact(void **state)
         const struct contact_row *r = &rows[i];
         mfmc_contact c;
         double g = r->gamma_deg * DEG;
-        mfmc_contact_from_height(&t->g, r->improved, g, r->h, &c);
+        mfmc_contact_from_height(&t->g, r->improved, g, NULL, r->h, &c);
         MFMC_CHECK_CLOSE(r->id, "rho'", c.rho_free, r->rho_free, 1e-12);
         MFMC_CHECK_CLOSE(r->id, "rho = max(0, rho') (4.2)", c.rho,
                          r->rho_free > 0 ? r->rho_free : 0.0, 1e-12);
@@ -71,6 +71,21 @@ static void test_contact(void **state)
         MFMC_CHECK_CLOSE(r->id, "offset of A from C", c.ya, r->ya, 1e-12);
         MFMC_CHECK_CLOSE(r->id, "Reo (6.14)", c.reo, r->reo, 1e-12);
         MFMC_CHECK_CLOSE(r->id, "Rl = h / cos(gamma)", c.rl, r->h / cos(g), 1e-12);
+        {
+            /* the same row through a known camber (the road routine's: the sine, cosine and
+             * lowest point its last iteration formed, mfmc_camber_known) */
+            mfmc_camber_known k;
+            mfmc_contact ck;
+            k.s = sin(g);
+            k.co = cos(g);
+            (void)mfmc_contact_lowest_point(&t->g, r->improved, k.s, k.co, &k.ua, &k.va, NULL);
+            mfmc_contact_from_height(&t->g, r->improved, 99.0, &k, r->h, &ck);
+            MFMC_CHECK_CLOSE(r->id, "rho' (known camber)", ck.rho_free, r->rho_free, 1e-12);
+            MFMC_CHECK_CLOSE(r->id, "uA (known camber)", ck.ua, r->ua, 1e-12);
+            MFMC_CHECK_CLOSE(r->id, "vA (known camber)", ck.va, r->va, 1e-12);
+            MFMC_CHECK_CLOSE(r->id, "offset of A (known camber)", ck.ya, r->ya, 1e-12);
+            MFMC_CHECK_CLOSE(r->id, "Reo (known camber)", ck.reo, r->reo, 1e-12);
+        }
         /* the inverse: the geometry for the deflection found gives the same height */
         if (c.rho > 0.0) {
             mfmc_contact d;
@@ -89,13 +104,13 @@ static void test_contact_continuity(void **state)
     for (int improved = 0; improved <= 1; improved++) {
         mfmc_contact c0, c1;
         double prev_rho = 0.0;
-        mfmc_contact_from_height(&t->g, improved, -1e-9, 0.3, &c0);
-        mfmc_contact_from_height(&t->g, improved, 1e-9, 0.3, &c1);
+        mfmc_contact_from_height(&t->g, improved, -1e-9, NULL, 0.3, &c0);
+        mfmc_contact_from_height(&t->g, improved, 1e-9, NULL, 0.3, &c1);
         MFMC_CHECK_CLOSE_S("contact 3.1", "rho continuous at gamma = 0", c1.rho, c0.rho, 1e-9, 1e-3);
         MFMC_CHECK_CLOSE_S("contact 3.2", "uA continuous at gamma = 0", c1.ua, c0.ua, 1e-6, 1e-3);
         for (int k = -850; k <= 850; k++) {
             mfmc_contact c;
-            mfmc_contact_from_height(&t->g, improved, k * 0.1 * DEG, 0.25, &c);
+            mfmc_contact_from_height(&t->g, improved, k * 0.1 * DEG, NULL, 0.25, &c);
             assert_true(isfinite(c.rho) && isfinite(c.ua) && isfinite(c.va) &&
                         isfinite(c.ya) && isfinite(c.reo) && isfinite(c.rl));
             if (k > -850)

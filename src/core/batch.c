@@ -451,7 +451,7 @@ static void wheel_block(mfmc_tyre *t, const mfmc_options *opt, const mfmc_setup 
         /* (a point that fails its checks gets a lane all the same, whose result is not
          * used: the kernel's arithmetic is harmless on any double) */
         ok[j] = mfmc_wheel_input_ok(&p);
-        mfmc_wheel_geometry(t, s, &p, &g);
+        mfmc_wheel_geometry(t, s, &p, NULL, &g);
         b.fz[j] = g.fz;
         b.cz[j] = g.cz;
         b.re[j] = g.re;

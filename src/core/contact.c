@@ -51,24 +51,37 @@ MFMC_STAGE_FN double mfmc_contact_lowest_point(const mfmc_geometry *g, int impro
     return g->r0 - g->rt;
 }
 
-MFMC_STAGE_FN double mfmc_contact_free_height(const mfmc_geometry *g, int improved,
-                                              double gamma, mfmc_contact *c)
+MFMC_STAGE_FN double mfmc_contact_free_height_known(const mfmc_geometry *g, int improved,
+                                                    const mfmc_camber_known *k,
+                                                    mfmc_contact *c)
 {
-    double s, co;
-    vm_sincos(gamma, &s, &co);
+    const double s = k->s, co = k->co;
     c->sin_gamma = s;
     c->cos_gamma = co;
+    c->ua = k->ua;
+    c->va = k->va;
     if (improved) {
-        ellipse_lowest_point(g->a, g->b, s, co, &c->ua, &c->va);
         c->reo = g->r0 - g->b - c->va; /* (6.14) */
         /* (6.9) with rho' = 0 */
         return -c->ua * s + (g->r0 - g->b - c->va) * co;
     }
-    /* the circle: A lies straight below the crown centre, at u = -rt sin, v = -rt cos */
-    c->ua = -g->rt * s;
-    c->va = -g->rt * co;
     c->reo = g->r0;
     return g->rt + (g->r0 - g->rt) * co; /* (4.1) with rho' = 0 */
+}
+
+MFMC_STAGE_FN double mfmc_contact_free_height(const mfmc_geometry *g, int improved,
+                                              double gamma, mfmc_contact *c)
+{
+    mfmc_camber_known k;
+    vm_sincos(gamma, &k.s, &k.co);
+    if (improved) {
+        ellipse_lowest_point(g->a, g->b, k.s, k.co, &k.ua, &k.va);
+    } else {
+        /* the circle: A lies straight below the crown centre, at u = -rt sin, v = -rt cos */
+        k.ua = -g->rt * k.s;
+        k.va = -g->rt * k.co;
+    }
+    return mfmc_contact_free_height_known(g, improved, &k, c);
 }
 
 /* Fill the fields that depend on h once ua, va (and the camber's sine and cosine) are
@@ -86,9 +99,11 @@ static void contact_finish(const mfmc_geometry *g, int improved, double h,
 }
 
 MFMC_STAGE_FN void mfmc_contact_from_height(const mfmc_geometry *g, int improved, double gamma,
-                                            double h, mfmc_contact *c)
+                                            const mfmc_camber_known *k, double h,
+                                            mfmc_contact *c)
 {
-    double h0 = mfmc_contact_free_height(g, improved, gamma, c);
+    double h0 = k ? mfmc_contact_free_height_known(g, improved, k, c)
+                  : mfmc_contact_free_height(g, improved, gamma, c);
     c->rho_free = h0 - h;                           /* (4.1), (6.9) */
     c->rho = c->rho_free > 0.0 ? c->rho_free : 0.0; /* (4.2) */
     contact_finish(g, improved, h, c);

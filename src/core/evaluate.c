@@ -286,10 +286,10 @@ static void relaxation_lengths(mfmc_tyre *t, const mfmc_setup *s, double fz, dou
 }
 
 void mfmc_wheel_geometry(const mfmc_tyre *t, const mfmc_setup *s, const mfmc_wheel_input *in,
-                         mfmc_wheel_state *w)
+                         const mfmc_camber_known *k, mfmc_wheel_state *w)
 {
     mfmc_wheel_state_of(s->model == MFMC_MODEL_STANDARD ? &t->g_std : &t->g, &t->p, s->model,
-                        s->mirror, in, w);
+                        s->mirror, in, k, w);
 }
 
 /* (6.10) for the motorcycle form: Fx and Fy from one pass at the load without the factors
@@ -314,9 +314,9 @@ static void mc_swift_step(const mfmc_tyre *t, const mfmc_setup *s, const mfmc_wh
 /* mfmc_wheel_geometry, then the MF-Swift step of (6.10) applied to w->fz and w->cz (when it
  * applies; its pass's flags in w->flags): what mfmc_eval_wheel has before its point. */
 static void wheel_prepare(const mfmc_tyre *t, const mfmc_setup *s, const mfmc_wheel_input *in,
-                          mfmc_wheel_state *w)
+                          const mfmc_camber_known *k, mfmc_wheel_state *w)
 {
-    mfmc_wheel_geometry(t, s, in, w);
+    mfmc_wheel_geometry(t, s, in, k, w);
     if (w->swift && t->family != MFMC_FAMILY_MC) {
         /* (6.10): the MF-Swift factors from one forces-only pass (mf6_wheel.c) */
         mfmc_mf_input mi;
@@ -381,14 +381,14 @@ int mfmc_eval_wheel(mfmc_tyre *t, const mfmc_options *opt, const mfmc_wheel_inpu
                in ? in->pressure : 0.0, in ? in->gamma : 0.0, &s);
     if (st != MFMC_OK)
         return st;
-    wheel_prepare(t, &s, in, &w);
+    wheel_prepare(t, &s, in, NULL, &w);
     return wheel_point(t, &s, in, &w, out);
 }
 
 int mfmc_eval_wheel_checked(mfmc_tyre *t, const mfmc_setup *s, const mfmc_wheel_input *in,
-                            mfmc_result *out)
+                            const mfmc_camber_known *k, mfmc_result *out)
 {
     mfmc_wheel_state w;
-    wheel_prepare(t, s, in, &w);
+    wheel_prepare(t, s, in, k, &w);
     return wheel_point(t, s, in, &w, out);
 }

@@ -81,7 +81,7 @@ MC_LANE void wheel_lane(const mfmc_mc_const *mc, const mfmc_params *p, const mfm
     wi.u = 0.0;
     wi.v = 0.0;
     mfmc_wheel_state_of(g, p, improved ? MFMC_MODEL_IMPROVED : MFMC_MODEL_LEGACY, mirror, &wi,
-                        &w);
+                        NULL, &w);
     memset(&r, 0, sizeof r);
     mfmc_mc_thesis_point(mc, p, g->r0, improved, checks, w.fz, w.sl.kappa, w.sl.alpha,
                          w.gamma, wi.vx, w.phit, wi.pressure, wi.omega, 2, &w.c, w.cz, w.re,

@@ -81,6 +81,7 @@ typedef struct road_state {
     double a[3];       /* A(n) */
     double s, c;       /* camber sine and cosine relative to n */
     double xw[3], zc[3];
+    double ua, va;     /* A in the cross-section's frame (mfmc_contact_lowest_point) */
     double kk, vd, sc; /* what the Jacobian takes from the point (jacobian()); kk for the
                           ellipse still over |m|^3 (evaluate()) */
     double j[2][2];    /* dR/d(x, y), analytic (jacobian()) */
@@ -135,6 +136,8 @@ static int evaluate(const road_problem *pb, double x, double y, road_state *st)
         st->r[0] = st->a[0] - x + dz * p->dzdx;
         st->r[1] = st->a[1] - y + dz * p->dzdy;
     }
+    st->ua = ua;
+    st->va = va;
     st->kk = kk;
     st->vd = va - d; /* (over c in jacobian()) */
     st->sc = sm * icm;
@@ -748,7 +751,7 @@ static int finite3(const double v[3])
  * error of a wheel lying flat.  name is the calling entry, for the message. */
 static int find_contact(mfmc_tyre *t, const mfmc_road *road, const mfmc_options *opt,
                         const mfmc_setup *s, const mfmc_road_wheel_input *in, double el,
-                        const char *name, mfmc_road_contact *c)
+                        const char *name, mfmc_road_contact *c, mfmc_camber_known *k)
 {
     road_problem pb;
     road_state st;
@@ -756,7 +759,9 @@ static int find_contact(mfmc_tyre *t, const mfmc_road *road, const mfmc_options 
     double yw[3];
     int conv, iters = 0, restarts, flags = 0, i;
 
-    memset(&cache, 0, sizeof cache);
+    /* empty (its polynomials are read only for the cell they were built for) */
+    cache.grid = 0;
+    cache.cell_u = cache.cell_v = 0.0;
     pb.cache = &cache;
     pb.road = road;
     pb.g = s->model == MFMC_MODEL_STANDARD ? &t->g_std : &t->g;
@@ -838,6 +843,12 @@ static int find_contact(mfmc_tyre *t, const mfmc_road *road, const mfmc_options 
         c->h = dot3(st.n, d);
     }
     c->gamma = vm_atan(st.s / st.c); /* = atan2(s, c): c > 1e-9 (evaluate) */
+    /* the flat pipeline takes the camber's sine and cosine and A as formed here (the
+     * same values to rounding as from gamma: s^2 + c^2 = 1) */
+    k->s = st.s;
+    k->co = st.c;
+    k->ua = st.ua;
+    k->va = st.va;
     c->vx = dot3(in->velocity, st.xw);
     c->vy = dot3(in->velocity, yw);
     c->dhdt = dot3(in->velocity, st.n);
@@ -879,13 +890,14 @@ int mfmc_road_contact_find(mfmc_tyre *t, const mfmc_road *road, const mfmc_optio
     static const char name[] = "mfmc_road_contact_find";
     mfmc_setup s;
     mfmc_road_contact c;
+    mfmc_camber_known k;
     double el;
     int rc;
     if (!t)
         return MFMC_EINVAL;
     rc = check_input(t, road, opt, in, contact != NULL, name, &s, &el);
     if (rc == MFMC_OK)
-        rc = find_contact(t, road, opt, &s, in, el, name, &c);
+        rc = find_contact(t, road, opt, &s, in, el, name, &c, &k);
     if (rc != MFMC_OK)
         return rc;
     *contact = c;
@@ -924,6 +936,7 @@ int mfmc_eval_wheel_road(mfmc_tyre *t, const mfmc_road *road, const mfmc_options
     mfmc_setup s;
     mfmc_wheel_input wi;
     mfmc_road_contact c;
+    mfmc_camber_known k;
     double el;
     int rc;
 
@@ -934,7 +947,7 @@ int mfmc_eval_wheel_road(mfmc_tyre *t, const mfmc_road *road, const mfmc_options
         rc = mfmc_fail(t, opt, MFMC_EDOMAIN, "%s: pressure %g Pa is negative", name,
                        in->pressure);
     if (rc == MFMC_OK)
-        rc = find_contact(t, road, opt, &s, in, el, name, &c);
+        rc = find_contact(t, road, opt, &s, in, el, name, &c, &k);
     if (rc != MFMC_OK)
         return rc;
     if (!(isfinite(c.h) && isfinite(c.dhdt) && isfinite(c.vx) && isfinite(c.vy)))
@@ -966,14 +979,14 @@ int mfmc_eval_wheel_road(mfmc_tyre *t, const mfmc_road *road, const mfmc_options
         if (rc != MFMC_OK)
             return mfmc_fail(t, opt, rc, "%s: the road friction %g: %s", name, c.mu,
                              tm.errmsg);
-        rc = mfmc_eval_wheel_checked(&tm, &s, &wi, out);
+        rc = mfmc_eval_wheel_checked(&tm, &s, &wi, &k, out);
         if (rc != MFMC_OK && rc != MFMC_WARNING) {
             if (!(opt && opt->errbuf))
                 memcpy(t->errmsg, tm.errmsg, sizeof t->errmsg);
             return rc;
         }
     } else {
-        rc = mfmc_eval_wheel_checked(t, &s, &wi, out);
+        rc = mfmc_eval_wheel_checked(t, &s, &wi, &k, out);
         if (rc != MFMC_OK && rc != MFMC_WARNING)
             return rc;
     }

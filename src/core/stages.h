@@ -89,11 +89,24 @@ typedef struct mfmc_contact {
     double sin_gamma, cos_gamma; /* of the camber it was formed for, for the later stages */
 } mfmc_contact;
 
+/* The camber's sine and cosine and the lowest point A = (ua, va) of the cross-section for
+ * them (6.6-6.8), where a caller has them already: the road routine's contact, whose last
+ * iteration formed them for the camber relative to the local road.  The stages below then
+ * take them instead of the sine and cosine of gamma and the lowest point computed again
+ * (the same values to rounding). */
+typedef struct mfmc_camber_known {
+    double s, co, ua, va;
+} mfmc_camber_known;
+
 /* Height of the lowest point of the undeformed contour below the wheel centre: h at which
  * rho' = 0.  Legacy: rt + (R0 - rt) cos(gamma) (4.1); improved: -uA sin(gamma) +
  * (R0 - b - vA) cos(gamma) (6.9). */
 MFMC_STAGE_FN double mfmc_contact_free_height(const mfmc_geometry *g, int improved,
                                               double gamma, mfmc_contact *c);
+/* The same for a known camber and lowest point. */
+MFMC_STAGE_FN double mfmc_contact_free_height_known(const mfmc_geometry *g, int improved,
+                                                    const mfmc_camber_known *k,
+                                                    mfmc_contact *c);
 /* The lowest point A of the contour towards a road plane at camber sin s, cos co: (ua, va)
  * in the contour frame (6.6-6.8; the circle: straight below the crown centre); returns the
  * distance from O to the contour centre along -zc (R0 - b, R0 - rt).  *rc (unless NULL):
@@ -102,9 +115,11 @@ MFMC_STAGE_FN double mfmc_contact_free_height(const mfmc_geometry *g, int improv
  * uneven road and the Jacobian of its iteration. */
 MFMC_STAGE_FN double mfmc_contact_lowest_point(const mfmc_geometry *g, int improved, double s,
                                                double co, double *ua, double *va, double *rc);
-/* The contact routine for a wheel-centre height h (4.1-4.2, 6.2-6.9). */
+/* The contact routine for a wheel-centre height h (4.1-4.2, 6.2-6.9); k: the camber's
+ * sine, cosine and lowest point when known (NULL: from gamma). */
 MFMC_STAGE_FN void mfmc_contact_from_height(const mfmc_geometry *g, int improved, double gamma,
-                                            double h, mfmc_contact *c);
+                                            const mfmc_camber_known *k, double h,
+                                            mfmc_contact *c);
 /* The same geometry for a given deflection rho >= 0 (the steady level's inverse). */
 MFMC_STAGE_FN void mfmc_contact_from_deflection(const mfmc_geometry *g, int improved,
                                                 double gamma, double rho, mfmc_contact *c);
@@ -182,24 +197,27 @@ typedef struct mfmc_wheel_state {
 
 /* thesis.c: the contact, the vertical load, Re and the steady-state slips of a checked
  * wheel-state point for model (MFMC_MODEL_*) on geometry g (the standard model's: the
- * tyre's g_std), the tyre mounted with mirror (+-1, mfmc_setup). */
+ * tyre's g_std), the tyre mounted with mirror (+-1, mfmc_setup); k (NULL unless known):
+ * the camber's sine, cosine and lowest point for in->gamma, as the tyre sees it before
+ * the mirror. */
 MFMC_STAGE_FN void mfmc_wheel_state_of(const mfmc_geometry *g, const mfmc_params *p,
                                        int model, double mirror, const mfmc_wheel_input *in,
-                                       mfmc_wheel_state *w);
+                                       const mfmc_camber_known *k, mfmc_wheel_state *w);
 /* thesis.c: the steady level's contact at a known load fz >= 0 (the inverse of 4.3 |
  * 6.11, then 4.1-4.2 | 6.2-6.9 at that deflection), with the vertical stiffness *cz and
  * the rolling radius *re (4.7 | 6.13-6.17). */
 MFMC_STAGE_FN void mfmc_steady_contact(const mfmc_geometry *g, const mfmc_params *p,
                                        int improved, double gamma, double fz,
                                        mfmc_contact *c, double *cz, double *re);
-/* mfmc_wheel_state_of for the tyre and setup s of a call. */
+/* mfmc_wheel_state_of for the tyre and setup s of a call (k as there). */
 void mfmc_wheel_geometry(const mfmc_tyre *t, const mfmc_setup *s, const mfmc_wheel_input *in,
-                         mfmc_wheel_state *w);
+                         const mfmc_camber_known *k, mfmc_wheel_state *w);
 /* mfmc_eval_wheel of a point the caller has checked (finite, pressure >= 0, |gamma| <=
- * MFMC_GAMMA_MAX) for the setup s of mfmc_eval_resolve: the same result bit for bit without
- * checking and resolving again (the road routine's call). */
+ * MFMC_GAMMA_MAX) for the setup s of mfmc_eval_resolve, without checking and resolving
+ * again (the road routine's call): the same result bit for bit with k NULL, to rounding
+ * with the camber's sine, cosine and lowest point k the caller knows. */
 int mfmc_eval_wheel_checked(mfmc_tyre *t, const mfmc_setup *s, const mfmc_wheel_input *in,
-                            mfmc_result *out);
+                            const mfmc_camber_known *k, mfmc_result *out);
 
 /* The members of a thesis-pipeline point known before its Magic Formula: the inputs as
  * given, the contact c, the vertical stiffness cz, the rolling radius re, the spin (the

@@ -28,7 +28,7 @@ MFMC_STAGE_FN void mfmc_steady_contact(const mfmc_geometry *g, const mfmc_params
 
 MFMC_STAGE_FN void mfmc_wheel_state_of(const mfmc_geometry *g, const mfmc_params *p,
                                        int model, double mirror, const mfmc_wheel_input *in,
-                                       mfmc_wheel_state *w)
+                                       const mfmc_camber_known *k, mfmc_wheel_state *w)
 {
     /* The standard model's wheel level: a thin disc (rt = 0, g is the tyre's g_std) with
      * the MF 6.1 quadratic vertical law without camber loss (the improved law with
@@ -40,7 +40,14 @@ MFMC_STAGE_FN void mfmc_wheel_state_of(const mfmc_geometry *g, const mfmc_params
     w->vy = in->vy * mirror;
     w->phit = in->phit * mirror;
     w->vlow = mfmc_slip_vlow(p);
-    mfmc_contact_from_height(g, improved, w->gamma, in->h, &w->c);
+    if (k) {
+        /* the mirrored tyre's camber -gamma: its sine and A's lateral coordinate change
+         * sign */
+        mfmc_camber_known km = {k->s * mirror, k->co, k->ua * mirror, k->va};
+        mfmc_contact_from_height(g, improved, w->gamma, &km, in->h, &w->c);
+    } else {
+        mfmc_contact_from_height(g, improved, w->gamma, NULL, in->h, &w->c);
+    }
     /* drho/dt = -dh/dt */
     w->fz = mfmc_vertical_load(g, improved_vertical, w->gamma, w->c.rho, -in->dhdt, &w->cz);
     /* Re depends on the deflection, not on the load: the same for the MF-Swift pass and
