@@ -30,27 +30,6 @@ static void ellipse_lowest_point(double a, double b, double s, double c, double 
     *va = -b * b * c / n;
 }
 
-MFMC_STAGE_FN double mfmc_contact_lowest_point(const mfmc_geometry *g, int improved, double s,
-                                               double co, double *ua, double *va, double *rc)
-{
-    if (improved) {
-        /* (6.6-6.8) as ellipse_lowest_point, through one reciprocal 1 / n shared with the
-         * radius of curvature of the ellipse at A, a^2 b^2 / n^3 (the road routine calls
-         * this at every iteration) */
-        double a = g->a, b = g->b, rn = 1.0 / sqrt(a * a * s * s + b * b * co * co);
-        *ua = -a * a * s * rn;
-        *va = -b * b * co * rn;
-        if (rc)
-            *rc = a * a * (b * b) * (rn * rn * rn);
-        return g->r0 - g->b;
-    }
-    *ua = -g->rt * s;
-    *va = -g->rt * co;
-    if (rc)
-        *rc = g->rt;
-    return g->r0 - g->rt;
-}
-
 MFMC_STAGE_FN double mfmc_contact_free_height_known(const mfmc_geometry *g, int improved,
                                                     const mfmc_camber_known *k,
                                                     mfmc_contact *c)

@@ -112,9 +112,29 @@ MFMC_STAGE_FN double mfmc_contact_free_height_known(const mfmc_geometry *g, int 
  * distance from O to the contour centre along -zc (R0 - b, R0 - rt).  *rc (unless NULL):
  * the cross-section's radius of curvature at A, a^2 b^2 / (a^2 s^2 + b^2 co^2)^(3/2) for
  * the ellipse, rt for the circle.  road_contact.c uses it for the tangent plane of an
- * uneven road and the Jacobian of its iteration. */
-MFMC_STAGE_FN double mfmc_contact_lowest_point(const mfmc_geometry *g, int improved, double s,
-                                               double co, double *ua, double *va, double *rc);
+ * uneven road and the Jacobian of its iteration, at every iteration: hence inline, here. */
+static inline double mfmc_contact_lowest_point(const mfmc_geometry *g, int improved,
+                                               double s, double co, double *ua, double *va,
+                                               double *rc)
+{
+    if (improved) {
+        /* (6.6-6.8) as ellipse_lowest_point, through one reciprocal 1 / n shared with the
+         * radius of curvature of the ellipse at A, a^2 b^2 / n^3 (the road routine calls
+         * this at every iteration) */
+        double a = g->a, b = g->b, rn = 1.0 / sqrt(a * a * s * s + b * b * co * co);
+        *ua = -a * a * s * rn;
+        *va = -b * b * co * rn;
+        if (rc)
+            *rc = a * a * (b * b) * (rn * rn * rn);
+        return g->r0 - g->b;
+    }
+    *ua = -g->rt * s;
+    *va = -g->rt * co;
+    if (rc)
+        *rc = g->rt;
+    return g->r0 - g->rt;
+}
+
 /* The contact routine for a wheel-centre height h (4.1-4.2, 6.2-6.9); k: the camber's
  * sine, cosine and lowest point when known (NULL: from gamma). */
 MFMC_STAGE_FN void mfmc_contact_from_height(const mfmc_geometry *g, int improved, double gamma,
