@@ -161,30 +161,41 @@ static void jacobian(const road_problem *pb, road_state *st)
 {
     const mfmc_road_point *p = &st->p;
     double nz = p->nz, nz2 = nz * nz, vd = st->vd / st->c, dz = st->a[2] - p->z, kk = st->kk;
-    int jj;
     if (pb->improved) {
         /* the radius of curvature for the unnormalised (s, c) = |m| (s, c) is the true one
          * over |m|^3 (evaluate() leaves it so: most evaluated points need no Jacobian) */
         double lm = sqrt(1.0 + p->dzdx * p->dzdx + p->dzdy * p->dzdy);
         kk *= lm * lm * lm;
     }
-    for (jj = 0; jj < 2; jj++) {
-        double hx = jj == 0 ? p->dzdxx : p->dzdxy, hy = jj == 0 ? p->dzdxy : p->dzdyy;
-        double gj = jj == 0 ? p->dzdx : p->dzdy;
-        double q = nz2 * (p->dzdx * hx + p->dzdy * hy), dn[3], da[3], ds, dzc, k2, al, be;
-        int i;
-        dn[0] = -nz * hx - q * st->n[0];
-        dn[1] = -nz * hy - q * st->n[1];
-        dn[2] = -q * st->n[2];
-        ds = -nz * (pb->e[0] * hx + pb->e[1] * hy) - q * st->s;
-        dzc = -nz * (st->zc[0] * hx + st->zc[1] * hy) - q * st->c;
-        k2 = kk * ds;
-        al = k2 * st->sc - vd * dzc;
-        be = -k2 - vd * ds;
-        for (i = 0; i < 3; i++)
-            da[i] = al * st->zc[i] + be * pb->e[i] + vd * dn[i];
-        st->j[0][jj] = da[0] - (jj == 0 ? 1.0 : 0.0) + (da[2] - gj) * p->dzdx + dz * hx;
-        st->j[1][jj] = da[1] - (jj == 1 ? 1.0 : 0.0) + (da[2] - gj) * p->dzdy + dz * hy;
+    {
+        /* the two columns (derivatives along x and y) side by side, lane l: hx, hy the
+         * Hessian's column, g its gradient component, id the identity's columns -- a form
+         * the compiler packs into two-lane vectors (the same operations per column) */
+        const double hx[2] = {p->dzdxx, p->dzdxy}, hy[2] = {p->dzdxy, p->dzdyy};
+        const double gj[2] = {p->dzdx, p->dzdy}, id0[2] = {1.0, 0.0}, id1[2] = {0.0, 1.0};
+        double q[2], dn0[2], dn1[2], dn2[2], ds[2], dzc[2], k2[2], al[2], be[2];
+        double da0[2], da1[2], da2[2], j0[2], j1[2];
+        int l;
+        for (l = 0; l < 2; l++) {
+            q[l] = nz2 * (p->dzdx * hx[l] + p->dzdy * hy[l]);
+            dn0[l] = -nz * hx[l] - q[l] * st->n[0];
+            dn1[l] = -nz * hy[l] - q[l] * st->n[1];
+            dn2[l] = -q[l] * st->n[2];
+            ds[l] = -nz * (pb->e[0] * hx[l] + pb->e[1] * hy[l]) - q[l] * st->s;
+            dzc[l] = -nz * (st->zc[0] * hx[l] + st->zc[1] * hy[l]) - q[l] * st->c;
+            k2[l] = kk * ds[l];
+            al[l] = k2[l] * st->sc - vd * dzc[l];
+            be[l] = -k2[l] - vd * ds[l];
+            da0[l] = al[l] * st->zc[0] + be[l] * pb->e[0] + vd * dn0[l];
+            da1[l] = al[l] * st->zc[1] + be[l] * pb->e[1] + vd * dn1[l];
+            da2[l] = al[l] * st->zc[2] + be[l] * pb->e[2] + vd * dn2[l];
+            j0[l] = da0[l] - id0[l] + (da2[l] - gj[l]) * p->dzdx + dz * hx[l];
+            j1[l] = da1[l] - id1[l] + (da2[l] - gj[l]) * p->dzdy + dz * hy[l];
+        }
+        st->j[0][0] = j0[0];
+        st->j[0][1] = j0[1];
+        st->j[1][0] = j1[0];
+        st->j[1][1] = j1[1];
     }
 }
 
