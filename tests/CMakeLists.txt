@@ -28,6 +28,11 @@ foreach(src ${MFMC_TEST_SOURCES})
   if(name MATCHES "^test_core_")
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
   endif()
+  # White-box tests of a layer (src/road, ...) include its private headers as "road/...":
+  # name them test_layer_*.c.
+  if(name MATCHES "^test_layer_")
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  endif()
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 300)
 endforeach()

@@ -54,6 +54,7 @@
 enum { CH_Z = 0, CH_PHI, CH_SLOPE, CH_BANK };
 
 static unsigned long long grid_digest(const mfmc_road_grid *g);
+static void segment_boxes(mfmc_road_grid *g, float *mem, size_t mem_floats);
 
 typedef struct crg_header {
     double start_u, end_u, inc, start_x, start_y, start_phi, start_z, start_s, start_b;
@@ -712,6 +713,7 @@ int mfmc_road__read_crg(mfmc_road *r, const char *path, const char *buf, size_t 
      * so sum |W| <= 1.25^2 and the negative weights add at most (1.25^2 - 1) / 2 = 0.28125
      * of the nodes' range (bilinear: none).  Over the 5 x 5 nodes of a tile's 2 x 2 cells,
      * plus 1e-12 (1 + |max|) for the rounding of an evaluation, rounded up to a float. */
+    segment_boxes(g, g->tile, (nu / 2) * (nv / 2));
     if (g->cphi || !g->v_uniform) {
         g->tile = NULL;
     } else {
@@ -1223,6 +1225,109 @@ int mfmc_road__grid_height_cached(const mfmc_road_grid *g, double x, double y,
     return interior_height(g, u, v, z) ? 0 : -1;
 }
 
+/* Segment i tried for (x, y): kept when nearer than *bestd, or as near with a lower index
+ * (so that any order of trial gives the scan's answer: the first of the nearest). */
+static inline void segment_try(const mfmc_road_grid *g, double x, double y, size_t i,
+                               size_t *best, double *bestd, double *bt)
+{
+    double dx = x - g->px[i - 1], dy = y - g->py[i - 1];
+    double t = dx * g->cphi[i] + dy * g->sphi[i];
+    double tc = t < 0.0 ? 0.0 : (t > g->du ? g->du : t);
+    double ex = dx - tc * g->cphi[i], ey = dy - tc * g->sphi[i];
+    double d = ex * ex + ey * ey;
+    if (d < *bestd || (d == *bestd && i < *best)) {
+        *bestd = d;
+        *best = i;
+        *bt = t;
+    }
+}
+
+void mfmc_road__nearest_segment_scan(const mfmc_road_grid *g, double x, double y,
+                                     size_t *best, double *t)
+{
+    size_t i;
+    double bestd = HUGE_VAL;
+    *best = 1;
+    *t = 0.0;
+    for (i = 1; i < g->nu; i++)
+        segment_try(g, x, y, i, best, &bestd, t);
+}
+
+/* The squared distance from (x, y) to block b's box: a lower bound of every computed
+ * distance of its segments (the box is 1e-6 m wider than the segments, far more than the
+ * rounding of a distance, ~1e-16 of the coordinates). */
+static inline double box_dist2(const float *box, double x, double y)
+{
+    double ex = (double)box[0] - x, fx = x - (double)box[1];
+    double ey = (double)box[2] - y, fy = y - (double)box[3];
+    double dx = ex > fx ? ex : fx, dy = ey > fy ? ey : fy;
+    dx = dx > 0.0 ? dx : 0.0;
+    dy = dy > 0.0 ? dy : 0.0;
+    return dx * dx + dy * dy;
+}
+
+static void block_try(const mfmc_road_grid *g, double x, double y, size_t b, size_t *best,
+                      double *bestd, double *bt)
+{
+    size_t i = 1 + b * SEG_BLOCK, end = i + SEG_BLOCK < g->nu ? i + SEG_BLOCK : g->nu;
+    for (; i < end; i++)
+        segment_try(g, x, y, i, best, bestd, bt);
+}
+
+void mfmc_road__nearest_segment(const mfmc_road_grid *g, double x, double y, size_t *best,
+                                double *t)
+{
+    size_t b, first = 0;
+    double bestd = HUGE_VAL, lo = HUGE_VAL;
+    if (!g->seg_box) {
+        mfmc_road__nearest_segment_scan(g, x, y, best, t);
+        return;
+    }
+    /* the block of the nearest box first, for a small best distance to skip the others by;
+     * then every block whose box is not farther (ties included), in order */
+    for (b = 0; b < g->nseg_box; b++) {
+        double d = box_dist2(g->seg_box + 4 * b, x, y);
+        if (d < lo) {
+            lo = d;
+            first = b;
+        }
+    }
+    *best = g->nu; /* (above every index: the first segment tried is kept) */
+    *t = 0.0;
+    block_try(g, x, y, first, best, &bestd, t);
+    for (b = 0; b < g->nseg_box; b++)
+        if (b != first && !(box_dist2(g->seg_box + 4 * b, x, y) > bestd))
+            block_try(g, x, y, b, best, &bestd, t);
+}
+
+/* The boxes of seg_box for a curved line whose tile memory holds them. */
+static void segment_boxes(mfmc_road_grid *g, float *mem, size_t mem_floats)
+{
+    size_t nb = (g->nu - 1 + SEG_BLOCK - 1) / SEG_BLOCK, b;
+    g->seg_box = NULL;
+    g->nseg_box = 0;
+    if (!g->cphi || g->nu < 2 || 4 * nb > mem_floats)
+        return;
+    for (b = 0; b < nb; b++) {
+        /* segment i runs from point i-1 to point i (px[i] = px[i-1] + du cos(phi[i])) */
+        size_t i0 = b * SEG_BLOCK, i1 = i0 + SEG_BLOCK < g->nu - 1 ? i0 + SEG_BLOCK : g->nu - 1;
+        double xl = HUGE_VAL, xh = -HUGE_VAL, yl = HUGE_VAL, yh = -HUGE_VAL;
+        size_t i;
+        for (i = i0; i <= i1; i++) {
+            xl = g->px[i] < xl ? g->px[i] : xl;
+            xh = g->px[i] > xh ? g->px[i] : xh;
+            yl = g->py[i] < yl ? g->py[i] : yl;
+            yh = g->py[i] > yh ? g->py[i] : yh;
+        }
+        mem[4 * b] = nextafterf((float)(xl - 1e-6), -HUGE_VALF);
+        mem[4 * b + 1] = nextafterf((float)(xh + 1e-6), HUGE_VALF);
+        mem[4 * b + 2] = nextafterf((float)(yl - 1e-6), -HUGE_VALF);
+        mem[4 * b + 3] = nextafterf((float)(yh + 1e-6), HUGE_VALF);
+    }
+    g->seg_box = mem;
+    g->nseg_box = nb;
+}
+
 int mfmc_road__grid_eval(const mfmc_road_grid *g, double x, double y, double *z,
                          double *dzdx, double *dzdy, double hs[3])
 {
@@ -1237,20 +1342,9 @@ int mfmc_road__grid_eval(const mfmc_road_grid *g, double x, double y, double *z,
         sn = g->sphi0;
         mfmc_road__straight_uv(g, x, y, &u, &v);
     } else {
-        size_t i, best = 1;
-        double bestd = HUGE_VAL, bt = 0.0;
-        for (i = 1; i < g->nu; i++) {
-            double dx = x - g->px[i - 1], dy = y - g->py[i - 1];
-            double t = dx * g->cphi[i] + dy * g->sphi[i];
-            double tc = t < 0.0 ? 0.0 : (t > g->du ? g->du : t);
-            double ex = dx - tc * g->cphi[i], ey = dy - tc * g->sphi[i];
-            double d = ex * ex + ey * ey;
-            if (d < bestd) {
-                bestd = d;
-                best = i;
-                bt = t;
-            }
-        }
+        size_t best;
+        double bt;
+        mfmc_road__nearest_segment(g, x, y, &best, &bt);
         cs = g->cphi[best];
         sn = g->sphi[best];
         u = g->u[best - 1] + bt;

@@ -16,7 +16,7 @@
 #include "road_internal.h"
 
 #define IMAGE_MARK 0x4d464d43524f4144ull /* "MFMCROAD" */
-#define IMAGE_VERSION 1u
+#define IMAGE_VERSION 2u /* 2: the grid has seg_box */
 #define IMAGE_HEAD 64u
 
 typedef struct image_head {
@@ -58,6 +58,7 @@ static void repoint(mfmc_road *r, uintptr_t old, char *nb)
     g->tile = moved(g->tile, old, nb);
     g->cphi = moved(g->cphi, old, nb);
     g->sphi = moved(g->sphi, old, nb);
+    g->seg_box = moved(g->seg_box, old, nb);
     r->block = nb;
 }
 

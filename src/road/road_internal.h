@@ -33,6 +33,12 @@ typedef struct mfmc_road_grid {
                            sections */
     double *cphi, *sphi; /* nu: heading of the segment ending at point i (i >= 1; row 0 =
                             row 1), NULL for a straight line */
+    float *seg_box;     /* a curved line: the bounding box (x lo, x hi, y lo, y hi, rounded
+                           outwards and 1e-6 m wider) of each block of SEG_BLOCK segments
+                           (block b: segments 1 + b SEG_BLOCK ...), in the memory of the
+                           tile bounds, which a curved line does not have; NULL where that
+                           memory is too small (then every segment is tried) */
+    size_t nseg_box;    /* the number of blocks */
     double cphi0, sphi0; /* heading of a straight line */
     int interp;         /* mfmc_road_interp */
     unsigned long long digest; /* of the grid's values (mfmc_road_cache) */
@@ -85,6 +91,19 @@ int mfmc_road__grid_cached(const mfmc_road_grid *g, double x, double y,
  * is only read). */
 int mfmc_road__grid_height_cached(const mfmc_road_grid *g, double x, double y,
                                   const mfmc_road_cache *cache, double *z);
+
+/* The reference line's segments per block of seg_box. */
+#define SEG_BLOCK 32
+
+/* The nearest segment of a curved reference line to (x, y): the first (lowest i) of the
+ * segments i = 1 .. nu-1 (from point i-1, heading phi[i], length du) at the least distance,
+ * *best = i and *t its parameter along the segment, unclamped.  The blocked search skips
+ * the blocks whose box lies farther than the best distance found (the same answer as
+ * mfmc_road__nearest_segment_scan, which tries every segment, bit for bit: rows road 9.x). */
+void mfmc_road__nearest_segment(const mfmc_road_grid *g, double x, double y, size_t *best,
+                                double *t);
+void mfmc_road__nearest_segment_scan(const mfmc_road_grid *g, double x, double y,
+                                     size_t *best, double *t);
 
 /* Free the grid arrays of r. */
 void mfmc_road__grid_free(mfmc_road *r);
