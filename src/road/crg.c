@@ -1266,27 +1266,46 @@ static inline double box_dist2(const float *box, double x, double y)
     return dx * dx + dy * dy;
 }
 
+/* Block b: its sub-blocks of SEG_SUB segments whose boxes are not farther than the best
+ * distance, the nearest first. */
 static void block_try(const mfmc_road_grid *g, double x, double y, size_t b, size_t *best,
                       double *bestd, double *bt)
 {
-    size_t i = 1 + b * SEG_BLOCK, end = i + SEG_BLOCK < g->nu ? i + SEG_BLOCK : g->nu;
-    for (; i < end; i++)
-        segment_try(g, x, y, i, best, bestd, bt);
+    const float *sub = g->seg_box + 4 * (g->nseg_box + b * (SEG_BLOCK / SEG_SUB));
+    double d[SEG_BLOCK / SEG_SUB];
+    size_t k, kn = 0, ns = 0, i0 = 1 + b * SEG_BLOCK;
+    for (k = 0; k < SEG_BLOCK / SEG_SUB && i0 + k * SEG_SUB < g->nu; k++, ns++) {
+        d[k] = box_dist2(sub + 4 * k, x, y);
+        if (d[k] < d[kn])
+            kn = k;
+    }
+    for (k = 0; k <= ns; k++) {
+        size_t s = k == 0 ? kn : k - 1, i, end;
+        if ((k > 0 && s == kn) || d[s] > *bestd)
+            continue;
+        i = i0 + s * SEG_SUB;
+        end = i + SEG_SUB < g->nu ? i + SEG_SUB : g->nu;
+        for (; i < end; i++)
+            segment_try(g, x, y, i, best, bestd, bt);
+    }
 }
 
 void mfmc_road__nearest_segment(const mfmc_road_grid *g, double x, double y, size_t *best,
                                 double *t)
 {
     size_t b, first = 0;
-    double bestd = HUGE_VAL, lo = HUGE_VAL;
+    double bestd = HUGE_VAL, lo = HUGE_VAL, lb[64];
     if (!g->seg_box) {
         mfmc_road__nearest_segment_scan(g, x, y, best, t);
         return;
     }
     /* the block of the nearest box first, for a small best distance to skip the others by;
-     * then every block whose box is not farther (ties included), in order */
+     * then every block whose box is not farther (ties included), in order (the boxes'
+     * distances kept for up to 64 blocks, computed again beyond) */
     for (b = 0; b < g->nseg_box; b++) {
         double d = box_dist2(g->seg_box + 4 * b, x, y);
+        if (b < 64)
+            lb[b] = d;
         if (d < lo) {
             lo = d;
             first = b;
@@ -1296,33 +1315,45 @@ void mfmc_road__nearest_segment(const mfmc_road_grid *g, double x, double y, siz
     *t = 0.0;
     block_try(g, x, y, first, best, &bestd, t);
     for (b = 0; b < g->nseg_box; b++)
-        if (b != first && !(box_dist2(g->seg_box + 4 * b, x, y) > bestd))
+        if (b != first && !((b < 64 ? lb[b] : box_dist2(g->seg_box + 4 * b, x, y)) > bestd))
             block_try(g, x, y, b, best, &bestd, t);
 }
 
-/* The boxes of seg_box for a curved line whose tile memory holds them. */
+/* The box of the reference-line points i0 .. i1 (the segments i0+1 .. i1) into box[4]. */
+static void points_box(const mfmc_road_grid *g, size_t i0, size_t i1, float box[4])
+{
+    double xl = HUGE_VAL, xh = -HUGE_VAL, yl = HUGE_VAL, yh = -HUGE_VAL;
+    size_t i;
+    for (i = i0; i <= i1; i++) {
+        xl = g->px[i] < xl ? g->px[i] : xl;
+        xh = g->px[i] > xh ? g->px[i] : xh;
+        yl = g->py[i] < yl ? g->py[i] : yl;
+        yh = g->py[i] > yh ? g->py[i] : yh;
+    }
+    box[0] = nextafterf((float)(xl - 1e-6), -HUGE_VALF);
+    box[1] = nextafterf((float)(xh + 1e-6), HUGE_VALF);
+    box[2] = nextafterf((float)(yl - 1e-6), -HUGE_VALF);
+    box[3] = nextafterf((float)(yh + 1e-6), HUGE_VALF);
+}
+
+/* The boxes of seg_box for a curved line whose tile memory holds them: nb blocks, then
+ * SEG_BLOCK / SEG_SUB sub-blocks per block. */
 static void segment_boxes(mfmc_road_grid *g, float *mem, size_t mem_floats)
 {
-    size_t nb = (g->nu - 1 + SEG_BLOCK - 1) / SEG_BLOCK, b;
+    size_t nseg = g->nu - 1, nb = (nseg + SEG_BLOCK - 1) / SEG_BLOCK, b, k;
+    const size_t per = SEG_BLOCK / SEG_SUB;
     g->seg_box = NULL;
     g->nseg_box = 0;
-    if (!g->cphi || g->nu < 2 || 4 * nb > mem_floats)
+    if (!g->cphi || g->nu < 2 || 4 * nb * (1 + per) > mem_floats)
         return;
+    /* segment i runs from point i-1 to point i (px[i] = px[i-1] + du cos(phi[i])) */
     for (b = 0; b < nb; b++) {
-        /* segment i runs from point i-1 to point i (px[i] = px[i-1] + du cos(phi[i])) */
-        size_t i0 = b * SEG_BLOCK, i1 = i0 + SEG_BLOCK < g->nu - 1 ? i0 + SEG_BLOCK : g->nu - 1;
-        double xl = HUGE_VAL, xh = -HUGE_VAL, yl = HUGE_VAL, yh = -HUGE_VAL;
-        size_t i;
-        for (i = i0; i <= i1; i++) {
-            xl = g->px[i] < xl ? g->px[i] : xl;
-            xh = g->px[i] > xh ? g->px[i] : xh;
-            yl = g->py[i] < yl ? g->py[i] : yl;
-            yh = g->py[i] > yh ? g->py[i] : yh;
+        size_t i0 = b * SEG_BLOCK, i1 = i0 + SEG_BLOCK < nseg ? i0 + SEG_BLOCK : nseg;
+        points_box(g, i0, i1, mem + 4 * b);
+        for (k = 0; k < per && i0 + k * SEG_SUB < nseg; k++) {
+            size_t j0 = i0 + k * SEG_SUB, j1 = j0 + SEG_SUB < nseg ? j0 + SEG_SUB : nseg;
+            points_box(g, j0, j1, mem + 4 * (nb + b * per + k));
         }
-        mem[4 * b] = nextafterf((float)(xl - 1e-6), -HUGE_VALF);
-        mem[4 * b + 1] = nextafterf((float)(xh + 1e-6), HUGE_VALF);
-        mem[4 * b + 2] = nextafterf((float)(yl - 1e-6), -HUGE_VALF);
-        mem[4 * b + 3] = nextafterf((float)(yh + 1e-6), HUGE_VALF);
     }
     g->seg_box = mem;
     g->nseg_box = nb;

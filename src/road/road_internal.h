@@ -35,9 +35,10 @@ typedef struct mfmc_road_grid {
                             row 1), NULL for a straight line */
     float *seg_box;     /* a curved line: the bounding box (x lo, x hi, y lo, y hi, rounded
                            outwards and 1e-6 m wider) of each block of SEG_BLOCK segments
-                           (block b: segments 1 + b SEG_BLOCK ...), in the memory of the
-                           tile bounds, which a curved line does not have; NULL where that
-                           memory is too small (then every segment is tried) */
+                           (block b: segments 1 + b SEG_BLOCK ...), then of each block's
+                           sub-blocks of SEG_SUB, in the memory of the tile bounds, which a
+                           curved line does not have; NULL where that memory is too small
+                           (then every segment is tried) */
     size_t nseg_box;    /* the number of blocks */
     double cphi0, sphi0; /* heading of a straight line */
     int interp;         /* mfmc_road_interp */
@@ -92,8 +93,10 @@ int mfmc_road__grid_cached(const mfmc_road_grid *g, double x, double y,
 int mfmc_road__grid_height_cached(const mfmc_road_grid *g, double x, double y,
                                   const mfmc_road_cache *cache, double *z);
 
-/* The reference line's segments per block of seg_box. */
+/* The reference line's segments per block of seg_box, and per sub-block (the boxes of a
+ * block's sub-blocks follow those of all the blocks). */
 #define SEG_BLOCK 32
+#define SEG_SUB 8
 
 /* The nearest segment of a curved reference line to (x, y): the first (lowest i) of the
  * segments i = 1 .. nu-1 (from point i-1, heading phi[i], length du) at the least distance,
