@@ -1122,25 +1122,36 @@ static inline void cubic3(const double p[4], double t, double *f, double *df, do
     *ddf = 2.0 * p[2] + 6.0 * t * p[3];
 }
 
+/* Where the cache applies (a smooth grid on a straight line with uniform long sections):
+ * (u, v) of (x, y), and 1 with the cell coordinates tu, tv when the point lies in the cell
+ * the cache holds, 0 when not; -1 where the cache does not apply.  fu - ju in [0, 1) is
+ * floor(fu) = ju (the difference is exact), and tu is interior_cell's (a held cell is an
+ * interior one). */
+static inline int held_cell(const mfmc_road_grid *g, double x, double y,
+                            const mfmc_road_cache *pc, double *u, double *v, double *tu,
+                            double *tv)
+{
+    if (g->cphi || !g->v_uniform || g->interp != MFMC_ROAD_SMOOTH)
+        return -1;
+    mfmc_road__straight_uv(g, x, y, u, v);
+    *tu = (*u - g->u0) * g->inv_du - pc->cell_u;
+    *tv = (*v - g->v[0]) * g->inv_dv - pc->cell_v;
+    return pc->grid == g->digest && pc->cell_u > 0.0 && *tu >= 0.0 && *tu < 1.0 &&
+           *tv >= 0.0 && *tv < 1.0;
+}
+
 int mfmc_road__grid_cached(const mfmc_road_grid *g, double x, double y,
                            mfmc_road_cache *pc, double *z, double *dzdx, double *dzdy,
                            double hs[3])
 {
-    double cs, sn, u, v, fu, fv, tu, tv, tv2, zu, zv, zuu, zuv, zvv, zz, du2;
+    double cs, sn, u, v, tu, tv, tv2, zu, zv, zuu, zuv, zvv, zz, du2;
     double p[4], q[4], r[4], rz, drz, ddrz, bk, dbk, ddbk;
     const double *c = pc->coef;
     size_t i;
-    if (g->cphi || !g->v_uniform || g->interp != MFMC_ROAD_SMOOTH)
+    int held = held_cell(g, x, y, pc, &u, &v, &tu, &tv);
+    if (held < 0)
         return -1;
-    mfmc_road__straight_uv(g, x, y, &u, &v);
-    fu = (u - g->u0) * g->inv_du;
-    fv = (v - g->v[0]) * g->inv_dv;
-    /* the cell held: fu - ju in [0, 1) is floor(fu) = ju (the difference is exact), and
-     * the same tu as interior_cell's (a held cell is an interior one) */
-    tu = fu - pc->cell_u;
-    tv = fv - pc->cell_v;
-    if (!(pc->grid == g->digest && pc->cell_u > 0.0 && tu >= 0.0 && tu < 1.0 && tv >= 0.0 &&
-          tv < 1.0)) {
+    if (!held) {
         size_t ju, jv;
         if (!interior_cell(g, u, v, &ju, &jv, &tu, &tv))
             return -1;
@@ -1199,16 +1210,11 @@ int mfmc_road__grid_cached(const mfmc_road_grid *g, double x, double y,
 int mfmc_road__grid_height_cached(const mfmc_road_grid *g, double x, double y,
                                   const mfmc_road_cache *pc, double *z)
 {
-    double u, v, fu, fv, tu, tv;
-    if (g->cphi || !g->v_uniform || g->interp != MFMC_ROAD_SMOOTH)
+    double u, v, tu, tv;
+    int held = held_cell(g, x, y, pc, &u, &v, &tu, &tv);
+    if (held < 0)
         return -1;
-    mfmc_road__straight_uv(g, x, y, &u, &v);
-    fu = (u - g->u0) * g->inv_du;
-    fv = (v - g->v[0]) * g->inv_dv;
-    tu = fu - pc->cell_u; /* (as in mfmc_road__grid_cached) */
-    tv = fv - pc->cell_v;
-    if (pc->grid == g->digest && pc->cell_u > 0.0 && tu >= 0.0 && tu < 1.0 && tv >= 0.0 &&
-        tv < 1.0) {
+    if (held) {
         const double *c = pc->coef;
         double tv2 = tv * tv, tu2 = tu * tu, p[4], rz = 0.0, bk = g->bank_const;
         size_t i;
